@@ -15,12 +15,14 @@ using namespace polywear;
 namespace fs = std::filesystem;
 
 namespace {
-double runOnce(const PluginHost& host, const std::optional<fs::path>& file, std::vector<std::string> overrides, int jobs) {
+double runOnce(const PluginHost& host, const std::optional<fs::path>& file,
+               std::vector<std::string> overrides, int jobs) {
   const Experiment ex = loadExperiment(file, overrides, host);
   RunOptions opt;
   opt.jobs = jobs;
   opt.quiet = true;
-  opt.out_dir = fs::temp_directory_path() / ("polywear_bench_evolution_" + std::to_string(::getpid()));
+  opt.out_dir =
+      fs::temp_directory_path() / ("polywear_bench_evolution_" + std::to_string(::getpid()));
   Progress progress(true);
   const auto t0 = std::chrono::steady_clock::now();
   runExperiment(ex, host, opt, progress);
@@ -37,18 +39,23 @@ int main(int argc, char** argv) {
     PluginHost host(pluginSearchPath({}));
     for (int jobs : {1, 2}) {
       const double w = runOnce(host, std::nullopt, {}, jobs);
-      std::printf("default experiment (10 iterations of 5 revolutions, 70 km/h), --jobs %d: %.2f s in all, %.2f s per "
-                  "iteration (target: whole run under 120 s)\n",
-                  jobs, w, w / 10.0);
+      std::printf(
+          "default experiment (10 iterations of 5 revolutions, 70 km/h), --jobs %d: %.2f s in all, "
+          "%.2f s per "
+          "iteration (target: whole run under 120 s)\n",
+          jobs, w, w / 10.0);
       std::fflush(stdout);
     }
     if (!skip_fra) {
-      const fs::path fra = modelsDir() / "experiments" / "evolution_fra5_full_sleepers_1000rev.json";
+      const fs::path fra =
+          modelsDir() / "experiments" / "evolution_fra5_full_sleepers_1000rev.json";
       for (int jobs : {1, 2}) {
         const double w = runOnce(host, fra, {"evolution.iterations=1"}, jobs);
-        std::printf("full FRA class 5 + sleepers + 1%% OOR, one iteration of 1000 revolutions (4 segments), --jobs %d: "
-                    "%.1f s (target with --jobs 2: <= 180 s)\n",
-                    jobs, w);
+        std::printf(
+            "full FRA class 5 + sleepers + 1%% OOR, one iteration of 1000 revolutions (4 "
+            "segments), --jobs %d: "
+            "%.1f s (target with --jobs 2: <= 180 s)\n",
+            jobs, w);
         std::fflush(stdout);
       }
     }

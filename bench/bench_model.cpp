@@ -37,20 +37,24 @@ int main(int argc, char** argv) {
     const SimulationCase c = simulationCaseFrom(ex.config);
     auto sys = makeWheelsetSystem(c, host);
     std::vector<double> oor(4096);
-    for (std::size_t j = 0; j < oor.size(); ++j) oor[j] = 10e-6 * std::sin(10 * 2 * M_PI * j / 4096.0);
+    for (std::size_t j = 0; j < oor.size(); ++j)
+      oor[j] = 10e-6 * std::sin(10 * 2 * M_PI * j / 4096.0);
     sys->setWheelOor(0, model::PeriodicGrid(oor));
     sys->setWheelOor(1, model::PeriodicGrid(oor));
     model::Simulation sim(*sys, c.integrator);
     sim.initialize(sys->initialState());
     const auto t0 = std::chrono::steady_clock::now();
     sim.advanceTo(seconds, [](const model::StepRecord&, const SimTK::State&) {});
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("reference wheelset, %s, %.0f km/h, integrator %s fixed step %g s\n", contact.c_str(), speed,
-                c.integrator.method.c_str(), c.integrator.fixed_step_s);
-    std::printf("simulated %.3f s in %.3f s wall: %.3f wall s per simulated s (target <= 0.5)\n", seconds, wall,
-                wall / seconds);
-    std::printf("steps per simulated s: %.0f; contact force evaluations per simulated s: %.0f (both wheels counted)\n",
-                sim.stepsTaken() / seconds, sys->forceEvaluations() / seconds);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("reference wheelset, %s, %.0f km/h, integrator %s fixed step %g s\n",
+                contact.c_str(), speed, c.integrator.method.c_str(), c.integrator.fixed_step_s);
+    std::printf("simulated %.3f s in %.3f s wall: %.3f wall s per simulated s (target <= 0.5)\n",
+                seconds, wall, wall / seconds);
+    std::printf(
+        "steps per simulated s: %.0f; contact force evaluations per simulated s: %.0f (both wheels "
+        "counted)\n",
+        sim.stepsTaken() / seconds, sys->forceEvaluations() / seconds);
     std::printf("contact solutions shared by a step record and a force evaluation: %lld of %lld\n",
                 sys->recordCacheHits(), 2 * sim.stepsTaken());
     std::printf("wall time per contact force evaluation incl. Simbody overhead: %.2f us\n",

@@ -32,18 +32,20 @@ std::complex<double> phasor(const std::vector<double>& t, const std::vector<doub
   double mean = 0;
   for (double v : x) mean += v;
   mean /= static_cast<double>(x.size());
-  for (std::size_t i = 0; i < t.size(); ++i) s += (x[i] - mean) * std::exp(std::complex<double>(0, -2 * M_PI * f * t[i]));
+  for (std::size_t i = 0; i < t.size(); ++i)
+    s += (x[i] - mean) * std::exp(std::complex<double>(0, -2 * M_PI * f * t[i]));
   return 2.0 * s / static_cast<double>(t.size());
 }
 
-Response simulate(const SimulationCase& base, const PluginHost& host, const std::string& method, double h, int order,
-                  double amplitude) {
+Response simulate(const SimulationCase& base, const PluginHost& host, const std::string& method,
+                  double h, int order, double amplitude) {
   SimulationCase c = base;
   c.integrator.method = method;
   c.integrator.fixed_step_s = h;
   auto sys = makeWheelsetSystem(c, host);
   std::vector<double> oor(4096);
-  for (std::size_t j = 0; j < oor.size(); ++j) oor[j] = amplitude * std::sin(order * 2 * M_PI * j / 4096.0);
+  for (std::size_t j = 0; j < oor.size(); ++j)
+    oor[j] = amplitude * std::sin(order * 2 * M_PI * j / 4096.0);
   sys->setWheelOor(0, model::PeriodicGrid(oor));
   sys->setWheelOor(1, model::PeriodicGrid(oor));
   const double omega = sys->nominalSpinRate();
@@ -62,7 +64,8 @@ Response simulate(const SimulationCase& base, const PluginHost& host, const std:
     eta.push_back(r.contact[0].input.creepage.lateral);
   });
   Response out;
-  out.wall_per_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() / (t_settle + span);
+  out.wall_per_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() /
+                   (t_settle + span);
   out.normal = phasor(t, n, f);
   out.lateral_creepage = phasor(t, eta, f);
   return out;
@@ -76,10 +79,12 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--contact")) contact = argv[i + 1];
   try {
     PluginHost host(pluginSearchPath({}));
-    std::printf("# contact %s; errors relative to rk_merson with a step ten times smaller than the smallest below\n",
-                contact.c_str());
-    std::printf("%-10s %-9s %-6s %-6s %-12s %-10s %-12s %-10s %-8s\n", "method", "step_s", "speed", "order",
-                "N_amp_err", "N_ph_deg", "eta_amp_err", "eta_ph_deg", "wall/s");
+    std::printf(
+        "# contact %s; errors relative to rk_merson with a step ten times smaller than the "
+        "smallest below\n",
+        contact.c_str());
+    std::printf("%-10s %-9s %-6s %-6s %-12s %-10s %-12s %-10s %-8s\n", "method", "step_s", "speed",
+                "order", "N_amp_err", "N_ph_deg", "eta_amp_err", "eta_ph_deg", "wall/s");
     for (double speed : {70.0, 120.0}) {
       const std::string file = "/tmp/polywear_study.json";
       const std::string text = R"({"type": "simulate", "speed_kmh": )" + std::to_string(speed) +
@@ -98,13 +103,19 @@ int main(int argc, char** argv) {
             try {
               r = simulate(c, host, method, h, order, 1e-6);
             } catch (const std::exception& e) {
-              std::printf("%-10s %-9.1e %-6.0f %-6d failed: %s\n", method, h, speed, order, e.what());
+              std::printf("%-10s %-9.1e %-6.0f %-6d failed: %s\n", method, h, speed, order,
+                          e.what());
               continue;
             }
-            auto rel = [](std::complex<double> a, std::complex<double> b) { return std::abs(a) / std::abs(b) - 1.0; };
-            auto ph = [](std::complex<double> a, std::complex<double> b) { return std::arg(a / b) * 180.0 / M_PI; };
-            std::printf("%-10s %-9.1e %-6.0f %-6d %-12.2e %-10.4f %-12.2e %-10.4f %-8.3f\n", method, h, speed, order,
-                        rel(r.normal, ref.normal), ph(r.normal, ref.normal), rel(r.lateral_creepage, ref.lateral_creepage),
+            auto rel = [](std::complex<double> a, std::complex<double> b) {
+              return std::abs(a) / std::abs(b) - 1.0;
+            };
+            auto ph = [](std::complex<double> a, std::complex<double> b) {
+              return std::arg(a / b) * 180.0 / M_PI;
+            };
+            std::printf("%-10s %-9.1e %-6.0f %-6d %-12.2e %-10.4f %-12.2e %-10.4f %-8.3f\n", method,
+                        h, speed, order, rel(r.normal, ref.normal), ph(r.normal, ref.normal),
+                        rel(r.lateral_creepage, ref.lateral_creepage),
                         ph(r.lateral_creepage, ref.lateral_creepage), r.wall_per_s);
             std::fflush(stdout);
           }

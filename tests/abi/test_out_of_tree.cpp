@@ -15,12 +15,14 @@ TEST(SdkOutOfTree, InstalledSdkBuildsAPluginThatPolywearLoads) {
   const fs::path build = work / "build";
   const std::string cmake = CMAKE_COMMAND_PATH;
 
-  auto install = test::runProgram({cmake, "--install", test::buildDir().string(), "--prefix", prefix.string()});
+  auto install = test::runProgram(
+      {cmake, "--install", test::buildDir().string(), "--prefix", prefix.string()});
   ASSERT_EQ(install.exit_status, 0) << install.out << install.err;
   ASSERT_TRUE(fs::exists(prefix / "lib" / "cmake" / "polywear" / "polywearConfig.cmake"));
 
-  auto configure = test::runProgram({cmake, "-S", OUT_OF_TREE_SOURCE_DIR, "-B", build.string(),
-                                     "-DCMAKE_PREFIX_PATH=" + prefix.string(), "-DCMAKE_BUILD_TYPE=Release"});
+  auto configure =
+      test::runProgram({cmake, "-S", OUT_OF_TREE_SOURCE_DIR, "-B", build.string(),
+                        "-DCMAKE_PREFIX_PATH=" + prefix.string(), "-DCMAKE_BUILD_TYPE=Release"});
   ASSERT_EQ(configure.exit_status, 0) << configure.out << configure.err;
   auto compile = test::runProgram({cmake, "--build", build.string()});
   ASSERT_EQ(compile.exit_status, 0) << compile.out << compile.err;

@@ -10,7 +10,9 @@ namespace polywear {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path fixture(const std::string& folder) { return fs::path(ABI_FIXTURE_DIR) / folder; }
+fs::path fixture(const std::string& folder) {
+  return fs::path(ABI_FIXTURE_DIR) / folder;
+}
 
 std::string refusalsText(const PluginHost& host) {
   std::string s;
@@ -39,7 +41,8 @@ TEST(PluginLoader, LoadsAGoodPluginAndCreatesIt) {
   in.creepage.longitudinal = 1e-3;
   ContactOutput out;
   c.check(c->solve(in, out, nullptr), "solve");
-  EXPECT_DOUBLE_EQ(out.force_longitudinal_N, -1e4);  // Kalker sign: positive creepage, negative force
+  EXPECT_DOUBLE_EQ(out.force_longitudinal_N,
+                   -1e4);  // Kalker sign: positive creepage, negative force
 }
 
 TEST(PluginLoader, RefusesAWrongAbiVersionNamingExpectedAndFound) {
@@ -47,8 +50,9 @@ TEST(PluginLoader, RefusesAWrongAbiVersionNamingExpectedAndFound) {
   ASSERT_EQ(host.refusals().size(), 1u);
   const PluginRefusal& r = host.refusals()[0];
   EXPECT_EQ(r.file.filename(), "fixture_bad_abi.so");
-  EXPECT_EQ(r.reason, "plug-in ABI version mismatch: expected " + std::to_string(kAbiVersion) + ", found " +
-                          std::to_string(kAbiVersion + 98) + " (rebuild the plug-in against this polywear SDK)");
+  EXPECT_EQ(r.reason, "plug-in ABI version mismatch: expected " + std::to_string(kAbiVersion) +
+                          ", found " + std::to_string(kAbiVersion + 98) +
+                          " (rebuild the plug-in against this polywear SDK)");
   EXPECT_EQ(host.find(PluginKind::Contact, "fixture_bad_abi"), nullptr);
 }
 
@@ -56,8 +60,9 @@ TEST(PluginLoader, RefusesALibraryWithoutTheEntryPoint) {
   PluginHost host({fixture("no_entry")});
   ASSERT_EQ(host.refusals().size(), 1u);
   EXPECT_EQ(host.refusals()[0].file.filename(), "fixture_no_entry.so");
-  EXPECT_NE(host.refusals()[0].reason.find("no 'polywear_plugin' entry point: not a polywear plug-in"),
-            std::string::npos)
+  EXPECT_NE(
+      host.refusals()[0].reason.find("no 'polywear_plugin' entry point: not a polywear plug-in"),
+      std::string::npos)
       << host.refusals()[0].reason;
   EXPECT_TRUE(host.plugins().empty());
 }
@@ -65,15 +70,18 @@ TEST(PluginLoader, RefusesALibraryWithoutTheEntryPoint) {
 TEST(PluginLoader, RefusesADuplicateNameAndWillNotPickOne) {
   PluginHost host({fixture("duplicate")});
   ASSERT_EQ(host.refusals().size(), 1u) << refusalsText(host);
-  EXPECT_NE(host.refusals()[0].reason.find("duplicate plug-in name 'fixture_dup': already provided by "),
-            std::string::npos);
+  EXPECT_NE(
+      host.refusals()[0].reason.find("duplicate plug-in name 'fixture_dup': already provided by "),
+      std::string::npos);
   try {
     host.require(PluginKind::Contact, "fixture_dup", "/contact/plugin");
     FAIL() << "a duplicated name must not resolve";
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("/contact/plugin: plug-in name 'fixture_dup' is provided by more than one library: "),
-              std::string::npos)
+    EXPECT_NE(
+        msg.find(
+            "/contact/plugin: plug-in name 'fixture_dup' is provided by more than one library: "),
+        std::string::npos)
         << msg;
     EXPECT_NE(msg.find("fixture_dup_a.so"), std::string::npos) << msg;
     EXPECT_NE(msg.find("fixture_dup_b.so"), std::string::npos) << msg;
@@ -98,7 +106,8 @@ TEST(PluginLoader, AFactoryThatThrowsIsReportedWithPluginNameAndFile) {
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("contact plug-in 'fixture_throws' ("), std::string::npos) << msg;
-    EXPECT_NE(msg.find("fixture_throwing.so): could not be created: fixture failure: the factory was told to throw"),
+    EXPECT_NE(msg.find("fixture_throwing.so): could not be created: fixture failure: the factory "
+                       "was told to throw"),
               std::string::npos)
         << msg;
   }
@@ -110,9 +119,10 @@ TEST(PluginLoader, UnknownNameListsTheAvailableOnesOfThatKind) {
     host.require(PluginKind::Contact, "fixture_godo", "/contact/plugin");
     FAIL() << "expected an error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "/contact/plugin: unknown contact plug-in 'fixture_godo'; did you mean 'fixture_good'?; "
-                 "available: fixture_good, fixture_throws");
+    EXPECT_STREQ(
+        e.what(),
+        "/contact/plugin: unknown contact plug-in 'fixture_godo'; did you mean 'fixture_good'?; "
+        "available: fixture_good, fixture_throws");
   }
   try {
     host.require(PluginKind::Wear, "fixture_good", "/wear/plugin");
@@ -130,8 +140,10 @@ TEST(PluginLoader, ParametersAreCheckedAgainstThePluginSchema) {
   Diagnostics diag;
   host.validateSection(PluginKind::Contact, section, "/contact", diag, SchemaContext{});
   ASSERT_EQ(diag.size(), 2u);
-  EXPECT_EQ(diag.items()[0].str(), "/contact/params/stiffness_N: got -5 N, allowed range (0, inf) N");
-  EXPECT_EQ(diag.items()[1].str(), "/contact/params/stifness: unknown key; did you mean 'stiffness_N'?");
+  EXPECT_EQ(diag.items()[0].str(),
+            "/contact/params/stiffness_N: got -5 N, allowed range (0, inf) N");
+  EXPECT_EQ(diag.items()[1].str(),
+            "/contact/params/stifness: unknown key; did you mean 'stiffness_N'?");
 }
 
 TEST(PluginLoader, PluginsCommandPrintsSchemaAndRefusals) {
@@ -157,7 +169,8 @@ TEST(PluginLoader, PluginsCommandPrintsSchemaAndRefusals) {
   }
   EXPECT_TRUE(found) << r.out;
   ASSERT_EQ(j["refused"].size(), 1u);
-  EXPECT_NE(j["refused"][0]["reason"].get<std::string>().find("ABI version mismatch"), std::string::npos);
+  EXPECT_NE(j["refused"][0]["reason"].get<std::string>().find("ABI version mismatch"),
+            std::string::npos);
   EXPECT_NE(r.err.find("polywear: warning: refused "), std::string::npos) << r.err;
 }
 

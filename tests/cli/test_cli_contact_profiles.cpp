@@ -9,7 +9,9 @@ namespace {
 
 TEST(ContactWithProfiles, ManchesterCaseSolvesGeometryAndContact) {
   auto r = test::runPolywear(
-      {"contact", (test::modelsDir() / "contact" / "manchester_benchmark_centred_left_wheel.json").string(), "--json"});
+      {"contact",
+       (test::modelsDir() / "contact" / "manchester_benchmark_centred_left_wheel.json").string(),
+       "--json"});
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const Json j = Json::parse(r.out);
   // A 10 kN vertical load on a contact angle of about 1.4°: N = 10 kN / cos γ.
@@ -24,14 +26,19 @@ TEST(ContactWithProfiles, ManchesterCaseSolvesGeometryAndContact) {
 
 TEST(ContactWithProfiles, ProfilesNeedTheVerticalLoad) {
   test::TempDir dir("contact_profiles");
-  Json c = readJsonFile(test::modelsDir() / "contact" / "manchester_benchmark_centred_left_wheel.json");
+  Json c =
+      readJsonFile(test::modelsDir() / "contact" / "manchester_benchmark_centred_left_wheel.json");
   c.erase("vertical_load_N");
-  c["profiles"]["wheel_profile"]["file"] = (test::modelsDir() / "profiles" / "MBench_S1002_v3.prw").string();
-  c["profiles"]["rail_profile"]["file"] = (test::modelsDir() / "profiles" / "MBench_UIC60_v3.prr").string();
+  c["profiles"]["wheel_profile"]["file"] =
+      (test::modelsDir() / "profiles" / "MBench_S1002_v3.prw").string();
+  c["profiles"]["rail_profile"]["file"] =
+      (test::modelsDir() / "profiles" / "MBench_UIC60_v3.prr").string();
   test::writeFile(dir / "case.json", c.dump(2));
   auto r = test::runPolywear({"contact", (dir / "case.json").string()});
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("missing normal_force_N or penetration_m or vertical_load_N"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing normal_force_N or penetration_m or vertical_load_N"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -10,13 +10,14 @@ namespace {
 namespace fs = std::filesystem;
 
 class CliModel : public ::testing::Test {
-protected:
+ protected:
   test::TempDir dir{"climodel"};
-  const std::string fixtures = (test::buildDir() / "tests" / "host" / "model" / "fixture_plugins").string();
+  const std::string fixtures =
+      (test::buildDir() / "tests" / "host" / "model" / "fixture_plugins").string();
   test::CommandResult run(const Json& experiment) {
     test::writeFile(dir / "case.json", experiment.dump(2));
-    return test::runPolywear({"run", (dir / "case.json").string(), "--out", (dir / "out").string(), "--quiet",
-                              "--plugin-path", fixtures});
+    return test::runPolywear({"run", (dir / "case.json").string(), "--out", (dir / "out").string(),
+                              "--quiet", "--plugin-path", fixtures});
   }
   Json simulate(const Json& model) {
     return {{"type", "simulate"},
@@ -24,7 +25,9 @@ protected:
             {"contact", {{"plugin", "fixture_hertz_linear"}}},
             {"simulate", {{"duration_s", 0.05}}}};
   }
-  Json referenceModel() { return readJsonFile(test::modelsDir() / "vehicles" / "reference_wheelset.json"); }
+  Json referenceModel() {
+    return readJsonFile(test::modelsDir() / "vehicles" / "reference_wheelset.json");
+  }
 };
 
 TEST_F(CliModel, NegativeMassIsRefusedWithItsPath) {
@@ -33,8 +36,11 @@ TEST_F(CliModel, NegativeMassIsRefusedWithItsPath) {
   m["sleeper"]["ballast_stiffness_vertical_N_per_m"] = 0;
   auto r = run(simulate(m));
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("/model/wheelset/mass_kg: got -3562 kg, allowed range (0, inf) kg"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("/model/sleeper/ballast_stiffness_vertical_N_per_m: got 0 N/m, allowed range (0, inf) N/m"),
+  EXPECT_NE(r.err.find("/model/wheelset/mass_kg: got -3562 kg, allowed range (0, inf) kg"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("/model/sleeper/ballast_stiffness_vertical_N_per_m: got 0 N/m, allowed "
+                       "range (0, inf) N/m"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
@@ -45,14 +51,17 @@ TEST_F(CliModel, MissingRequiredValueIsRefusedWithItsPath) {
   m["sleeper"].erase("mass_kg");
   auto r = run(simulate(m));
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("/model/sleeper: missing required key 'mass_kg' (number in kg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/model/sleeper: missing required key 'mass_kg' (number in kg"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST_F(CliModel, ModelFileThatDoesNotExist) {
   auto r = run(simulate("vehicles/no_such_wheelset.json"));
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("/model: file not found: vehicles/no_such_wheelset.json"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/model: file not found: vehicles/no_such_wheelset.json"), std::string::npos)
+      << r.err;
 }
 
 TEST_F(CliModel, ErrorsInsideAModelFileNameTheFile) {
@@ -68,9 +77,11 @@ TEST_F(CliModel, ErrorsInsideAModelFileNameTheFile) {
 TEST_F(CliModel, ContactLossExitsThreeAndKeepsTheRecord) {
   Json ex = simulate("vehicles/reference_wheelset.json");
   ex["simulate"]["duration_s"] = 0.5;
-  ex["excitations"] = Json::array(
-      {{{"plugin", "oor"},
-        {"params", {{"wheel", "both"}, {"source", "harmonics"}, {"harmonics", {{{"order", 20}, {"amplitude_um", 500}}}}}}}});
+  ex["excitations"] = Json::array({{{"plugin", "oor"},
+                                    {"params",
+                                     {{"wheel", "both"},
+                                      {"source", "harmonics"},
+                                      {"harmonics", {{{"order", 20}, {"amplitude_um", 500}}}}}}}});
   auto r = run(ex);
   EXPECT_EQ(r.exit_status, 3) << r.err;
   EXPECT_NE(r.err.find("wheel lost contact at t = "), std::string::npos) << r.err;
@@ -84,17 +95,21 @@ TEST_F(CliModel, ContactLossExitsThreeAndKeepsTheRecord) {
 
 TEST_F(CliModel, SimulateWritesTimeHistoriesFiguresAndResolvedConfiguration) {
   Json ex = simulate("vehicles/reference_wheelset.json");
-  ex["excitations"] = Json::array(
-      {{{"plugin", "oor"},
-        {"params", {{"wheel", "both"}, {"source", "harmonics"}, {"harmonics", {{{"order", 10}, {"amplitude_um", 1}}}}}}}});
+  ex["excitations"] = Json::array({{{"plugin", "oor"},
+                                    {"params",
+                                     {{"wheel", "both"},
+                                      {"source", "harmonics"},
+                                      {"harmonics", {{{"order", 10}, {"amplitude_um", 1}}}}}}}});
   auto r = run(ex);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const fs::path out = dir / "out";
   const std::string csv = test::readFile(out / "time_histories.csv");
-  for (const char* col : {"time_s", "left_normal_force_N", "right_longitudinal_force_N", "left_creepage_spin_1_per_m",
-                          "left_semi_axis_a_m", "wheelset_vertical_m", "sleeper_vertical_m"})
+  for (const char* col :
+       {"time_s", "left_normal_force_N", "right_longitudinal_force_N", "left_creepage_spin_1_per_m",
+        "left_semi_axis_a_m", "wheelset_vertical_m", "sleeper_vertical_m"})
     EXPECT_NE(csv.substr(0, csv.find('\n')).find(col), std::string::npos) << col;
-  for (const char* fig : {"contact_forces.png", "creepages.png", "contact_patch.png", "body_motion.png"})
+  for (const char* fig :
+       {"contact_forces.png", "creepages.png", "contact_patch.png", "body_motion.png"})
     EXPECT_TRUE(fs::exists(out / "figures" / fig)) << fig;
   const Json resolved = readJsonFile(out / "resolved.json");
   EXPECT_EQ(resolved["model"]["wheelset"]["mass_kg"], 3562);  // the model file is inlined
@@ -108,15 +123,17 @@ namespace polywear {
 namespace {
 
 TEST_F(CliModel, TheSimulateExampleRuns) {
-  auto r = test::runPolywear({"run", (test::modelsDir() / "experiments" / "simulate_reference_70kmh.json").string(),
-                              "--out", (dir / "out").string(), "--quiet"});
+  auto r = test::runPolywear(
+      {"run", (test::modelsDir() / "experiments" / "simulate_reference_70kmh.json").string(),
+       "--out", (dir / "out").string(), "--quiet"});
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const Json s = readJsonFile(dir / "out" / "summary.json");
   EXPECT_EQ(s["type"], "simulate");
   EXPECT_GT(s["samples"].get<int>(), 1000);
   // The measured-like OOR (48.5 µm peak to peak) makes the normal force fluctuate by kN.
   EXPECT_GT(s["statistics"]["left_normal_force_N"]["std"].get<double>(), 500.0);
-  EXPECT_NEAR(s["statistics"]["left_normal_force_N"]["mean"].get<double>(), 122471.6, 0.01 * 122471.6);
+  EXPECT_NEAR(s["statistics"]["left_normal_force_N"]["mean"].get<double>(), 122471.6,
+              0.01 * 122471.6);
   EXPECT_TRUE(fs::exists(dir / "out" / "time_histories.csv"));
   EXPECT_TRUE(fs::exists(dir / "out" / "figures" / "contact_forces.png"));
 }
@@ -127,13 +144,17 @@ TEST_F(CliModel, UnknownPluginNameListsTheAvailableOnesAndWritesNothing) {
   ex["excitations"] = Json::array({{{"plugin", "rail_harmonc"}}});
   auto r = run(ex);
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("/contact/plugin: unknown contact plug-in 'hertz_fastsin'; did you mean 'hertz_fastsim'?; "
-                       "available: fixture_hertz_linear, hertz_fastsim, hertz_linear, hertz_polach, hertz_she"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(
+          "/contact/plugin: unknown contact plug-in 'hertz_fastsin'; did you mean "
+          "'hertz_fastsim'?; "
+          "available: fixture_hertz_linear, hertz_fastsim, hertz_linear, hertz_polach, hertz_she"),
+      std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("/excitations/0/plugin: unknown excitation plug-in 'rail_harmonc'; did you mean "
-                       "'rail_harmonic'?"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("/excitations/0/plugin: unknown excitation plug-in 'rail_harmonc'; did you mean "
+                 "'rail_harmonic'?"),
+      std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }

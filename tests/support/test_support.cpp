@@ -28,8 +28,8 @@ std::string slurp(int fd) {
 }
 }  // namespace
 
-CommandResult runProgram(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env,
-                         const fs::path& cwd) {
+CommandResult runProgram(const std::vector<std::string>& argv,
+                         const std::map<std::string, std::string>& env, const fs::path& cwd) {
   // Output goes to files, not pipes, so that large outputs cannot dead-lock.
   TempDir io("io");
   const fs::path out_file = io / "stdout", err_file = io / "stderr";
@@ -58,8 +58,8 @@ CommandResult runProgram(const std::vector<std::string>& argv, const std::map<st
   return r;
 }
 
-CommandResult runPolywear(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
-                          const fs::path& cwd) {
+CommandResult runPolywear(const std::vector<std::string>& args,
+                          const std::map<std::string, std::string>& env, const fs::path& cwd) {
   std::vector<std::string> argv = {POLYWEAR_EXECUTABLE};
   argv.insert(argv.end(), args.begin(), args.end());
   if (cwd.empty()) {
@@ -94,9 +94,17 @@ std::string readFile(const fs::path& file) {
   return ss.str();
 }
 
-fs::path sourceDir() { return POLYWEAR_TEST_SOURCE_DIR; }
-fs::path projectDir() { return POLYWEAR_PROJECT_SOURCE_DIR; }
-fs::path buildDir() { return POLYWEAR_PROJECT_BINARY_DIR; }
-fs::path modelsDir() { return fs::path(POLYWEAR_PROJECT_SOURCE_DIR) / "models"; }
+fs::path sourceDir() {
+  return POLYWEAR_TEST_SOURCE_DIR;
+}
+fs::path projectDir() {
+  return POLYWEAR_PROJECT_SOURCE_DIR;
+}
+fs::path buildDir() {
+  return POLYWEAR_PROJECT_BINARY_DIR;
+}
+fs::path modelsDir() {
+  return fs::path(POLYWEAR_PROJECT_SOURCE_DIR) / "models";
+}
 
 }  // namespace polywear::test

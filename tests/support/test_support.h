@@ -27,7 +27,7 @@ CommandResult runProgram(const std::vector<std::string>& argv,
 
 /** A fresh empty folder under the test binary folder, removed at exit of the test. **/
 class TempDir {
-public:
+ public:
   explicit TempDir(const std::string& tag = "tmp");
   ~TempDir();
   TempDir(const TempDir&) = delete;
@@ -35,7 +35,7 @@ public:
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
-private:
+ private:
   std::filesystem::path path_;
 };
 
@@ -43,9 +43,9 @@ private:
 void writeFile(const std::filesystem::path& file, const std::string& text);
 std::string readFile(const std::filesystem::path& file);
 
-std::filesystem::path sourceDir();    ///< tests/ in the source tree
-std::filesystem::path projectDir();   ///< the project source tree
-std::filesystem::path buildDir();     ///< the project build tree
-std::filesystem::path modelsDir();    ///< models/ in the source tree
+std::filesystem::path sourceDir();   ///< tests/ in the source tree
+std::filesystem::path projectDir();  ///< the project source tree
+std::filesystem::path buildDir();    ///< the project build tree
+std::filesystem::path modelsDir();   ///< models/ in the source tree
 
 }  // namespace polywear::test

@@ -11,7 +11,7 @@ from inside a force evaluation. **/
 namespace polywear {
 
 class Excitation : public PluginObject {
-public:
+ public:
   /** Bit mask of ExcitationChannel values this excitation acts on. **/
   virtual std::uint32_t channels() const noexcept = 0;
 
@@ -33,7 +33,7 @@ public:
   virtual bool sampleSupport(double x0_m, double dx_m, std::size_t n,
                              double* stiffness_factor) noexcept = 0;
 
-protected:
+ protected:
   ~Excitation() = default;
 };
 

@@ -30,9 +30,12 @@ enum class PluginKind : std::uint32_t { Contact = 1, Wear = 2, Excitation = 3 };
 /** Lower-case name of a kind, as used in experiment files and messages. **/
 constexpr const char* kindName(PluginKind kind) {
   switch (kind) {
-    case PluginKind::Contact: return "contact";
-    case PluginKind::Wear: return "wear";
-    case PluginKind::Excitation: return "excitation";
+    case PluginKind::Contact:
+      return "contact";
+    case PluginKind::Wear:
+      return "wear";
+    case PluginKind::Excitation:
+      return "excitation";
   }
   return "unknown";
 }
@@ -40,11 +43,11 @@ constexpr const char* kindName(PluginKind kind) {
 /** Base of every plug-in object. Methods of the interfaces never throw: they return
 false and leave a message here instead. **/
 class PluginObject {
-public:
+ public:
   /** Message of the last failed call; valid until the next call on this object. **/
   virtual const char* lastError() const noexcept = 0;
 
-protected:
+ protected:
   // Objects are destroyed through PluginDescriptor::destroy, never by the host.
   ~PluginObject() = default;
 };
@@ -52,12 +55,12 @@ protected:
 /** Static description of one plug-in. Field order is part of the ABI; the first two
 fields never move. **/
 struct PluginDescriptor {
-  std::uint32_t abi_version;     ///< must equal kAbiVersion of the host
-  std::uint32_t descriptor_size; ///< sizeof(PluginDescriptor) as the plug-in saw it
+  std::uint32_t abi_version;      ///< must equal kAbiVersion of the host
+  std::uint32_t descriptor_size;  ///< sizeof(PluginDescriptor) as the plug-in saw it
   PluginKind kind;
-  const char* name;    ///< unique among plug-ins of all kinds, [a-z0-9_]+
-  const char* version; ///< version of the model implementation, e.g. "1.0.0"
-  const char* summary; ///< one line for `polywear plugins`
+  const char* name;     ///< unique among plug-ins of all kinds, [a-z0-9_]+
+  const char* version;  ///< version of the model implementation, e.g. "1.0.0"
+  const char* summary;  ///< one line for `polywear plugins`
   /** Parameter schema, JSON text: {"type":"object","properties":{...}}; each
   property has type, default, range (minimum/maximum/exclusiveMinimum/
   exclusiveMaximum), unit and description. **/

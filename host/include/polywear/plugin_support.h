@@ -57,7 +57,7 @@ bool guarded(std::string& error, F&& f) noexcept {
 
 template <class Impl>
 class ContactAdapter final : public ContactModel {
-public:
+ public:
   explicit ContactAdapter(const nlohmann::json& params) : impl_(params) {}
   bool solve(const ContactInput& in, ContactOutput& out, PatchBuffer* patch) noexcept override {
     return guarded(error_, [&] { impl_.solve(in, out, patch); });
@@ -65,14 +65,14 @@ public:
   std::size_t patchCapacity() const noexcept override { return impl_.patchCapacity(); }
   const char* lastError() const noexcept override { return error_.c_str(); }
 
-private:
+ private:
   Impl impl_;
   std::string error_;
 };
 
 template <class Impl>
 class WearAdapter final : public WearModel {
-public:
+ public:
   explicit WearAdapter(const nlohmann::json& params) : impl_(params) {}
   bool evaluate(const WearInput& in, WearOutput& out) noexcept override {
     return guarded(error_, [&] { impl_.evaluate(in, out); });
@@ -80,7 +80,7 @@ public:
   bool wantsPatch() const noexcept override { return impl_.wantsPatch(); }
   const char* lastError() const noexcept override { return error_.c_str(); }
 
-private:
+ private:
   Impl impl_;
   std::string error_;
 };
@@ -88,7 +88,7 @@ private:
 /** Defaults for excitation models: no wheel deviation, no rail displacement, nominal
 support. A model overrides what it acts on and reports it in channels(). **/
 class ExcitationBase {
-public:
+ public:
   void prepare(const ExcitationSetup&) {}
   void sampleWheel(std::uint32_t, std::size_t n, double* deviation_m) {
     for (std::size_t i = 0; i < n; ++i) deviation_m[i] = 0.0;
@@ -104,7 +104,7 @@ public:
 
 template <class Impl>
 class ExcitationAdapter final : public Excitation {
-public:
+ public:
   explicit ExcitationAdapter(const nlohmann::json& params) : impl_(params) {}
   std::uint32_t channels() const noexcept override { return impl_.channels(); }
   bool prepare(const ExcitationSetup& setup) noexcept override {
@@ -122,7 +122,7 @@ public:
   }
   const char* lastError() const noexcept override { return error_.c_str(); }
 
-private:
+ private:
   Impl impl_;
   std::string error_;
 };
@@ -149,36 +149,36 @@ void destroyObject(void* object) noexcept {
 
 }  // namespace polywear::sdk
 
-#define POLYWEAR_DETAIL_PLUGIN(KIND, ADAPTER, IFACE, NAME, VERSION, SUMMARY, SCHEMA)        \
-  namespace {                                                                              \
-  const ::polywear::PluginDescriptor polywear_descriptor_ = {                               \
-      ::polywear::kAbiVersion,                                                              \
-      static_cast<std::uint32_t>(sizeof(::polywear::PluginDescriptor)),                     \
-      KIND,                                                                                 \
-      NAME,                                                                                 \
-      VERSION,                                                                              \
-      SUMMARY,                                                                              \
-      SCHEMA,                                                                               \
-      &::polywear::sdk::createObject<ADAPTER, IFACE>,                                       \
-      &::polywear::sdk::destroyObject<ADAPTER, IFACE>};                                     \
-  const ::polywear::PluginDescriptor* polywear_entry_() noexcept {                         \
-    return &polywear_descriptor_;                                                           \
-  }                                                                                         \
-  }                                                                                         \
+#define POLYWEAR_DETAIL_PLUGIN(KIND, ADAPTER, IFACE, NAME, VERSION, SUMMARY, SCHEMA) \
+  namespace {                                                                        \
+  const ::polywear::PluginDescriptor polywear_descriptor_ = {                        \
+      ::polywear::kAbiVersion,                                                       \
+      static_cast<std::uint32_t>(sizeof(::polywear::PluginDescriptor)),              \
+      KIND,                                                                          \
+      NAME,                                                                          \
+      VERSION,                                                                       \
+      SUMMARY,                                                                       \
+      SCHEMA,                                                                        \
+      &::polywear::sdk::createObject<ADAPTER, IFACE>,                                \
+      &::polywear::sdk::destroyObject<ADAPTER, IFACE>};                              \
+  const ::polywear::PluginDescriptor* polywear_entry_() noexcept {                   \
+    return &polywear_descriptor_;                                                    \
+  }                                                                                  \
+  }                                                                                  \
   BOOST_DLL_ALIAS(polywear_entry_, polywear_plugin)
 
 /** Declares a contact plug-in made of class IMPL (see ContactAdapter). **/
-#define POLYWEAR_CONTACT_PLUGIN(IMPL, NAME, VERSION, SUMMARY, SCHEMA)                       \
+#define POLYWEAR_CONTACT_PLUGIN(IMPL, NAME, VERSION, SUMMARY, SCHEMA)                            \
   POLYWEAR_DETAIL_PLUGIN(::polywear::PluginKind::Contact, ::polywear::sdk::ContactAdapter<IMPL>, \
                          ::polywear::ContactModel, NAME, VERSION, SUMMARY, SCHEMA)
 
 /** Declares a wear plug-in made of class IMPL (see WearAdapter). **/
-#define POLYWEAR_WEAR_PLUGIN(IMPL, NAME, VERSION, SUMMARY, SCHEMA)                          \
-  POLYWEAR_DETAIL_PLUGIN(::polywear::PluginKind::Wear, ::polywear::sdk::WearAdapter<IMPL>,  \
+#define POLYWEAR_WEAR_PLUGIN(IMPL, NAME, VERSION, SUMMARY, SCHEMA)                         \
+  POLYWEAR_DETAIL_PLUGIN(::polywear::PluginKind::Wear, ::polywear::sdk::WearAdapter<IMPL>, \
                          ::polywear::WearModel, NAME, VERSION, SUMMARY, SCHEMA)
 
 /** Declares an excitation plug-in made of class IMPL (see ExcitationAdapter). **/
-#define POLYWEAR_EXCITATION_PLUGIN(IMPL, NAME, VERSION, SUMMARY, SCHEMA)                    \
-  POLYWEAR_DETAIL_PLUGIN(::polywear::PluginKind::Excitation,                                \
+#define POLYWEAR_EXCITATION_PLUGIN(IMPL, NAME, VERSION, SUMMARY, SCHEMA)                         \
+  POLYWEAR_DETAIL_PLUGIN(::polywear::PluginKind::Excitation,                                     \
                          ::polywear::sdk::ExcitationAdapter<IMPL>, ::polywear::Excitation, NAME, \
                          VERSION, SUMMARY, SCHEMA)

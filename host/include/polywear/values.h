@@ -149,7 +149,7 @@ struct ExcitationSetup {
   double nominal_wheel_radius_m = 0.0;
   double rail_spacing_m = 0.0;  ///< lateral distance between the rail contact lines
   double speed_m_s = 0.0;
-  double track_start_m = 0.0;   ///< track position range the run will cover
+  double track_start_m = 0.0;  ///< track position range the run will cover
   double track_end_m = 0.0;
 };
 

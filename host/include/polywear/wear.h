@@ -15,14 +15,14 @@ struct WearInput {
 };
 
 class WearModel : public PluginObject {
-public:
+ public:
   virtual bool evaluate(const WearInput& in, WearOutput& out) noexcept = 0;
 
   /** True when the model uses the local patch fields; the host then asks the
   contact model for them. A model that wants them must still work without them. **/
   virtual bool wantsPatch() const noexcept = 0;
 
-protected:
+ protected:
   ~WearModel() = default;
 };
 

@@ -64,7 +64,9 @@ void AngleAccumulator::add(double angle, double value) {
   fill(t_[1], t_[2]);
 }
 
-bool AngleAccumulator::complete() const { return filled_to_ >= end_ - 1e-12 * step_; }
+bool AngleAccumulator::complete() const {
+  return filled_to_ >= end_ - 1e-12 * step_;
+}
 
 std::vector<double> AngleAccumulator::average() const {
   std::vector<double> a(M_, 0.0);

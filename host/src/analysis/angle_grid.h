@@ -13,7 +13,7 @@ the four surrounding samples, so the 0/2π wrap needs no special case. **/
 namespace polywear::analysis {
 
 class AngleAccumulator {
-public:
+ public:
   /** Accumulates over the unwrapped angle window [start, start + 2π·revolutions). **/
   AngleAccumulator(std::size_t points_per_revolution, double start_rad, double revolutions);
 
@@ -35,7 +35,7 @@ public:
   /** Adds another accumulator of the same grid (segments of one iteration). **/
   void merge(const AngleAccumulator& other);
 
-private:
+ private:
   void fill(double a0, double a1);
   std::size_t M_;
   double step_, start_, end_;

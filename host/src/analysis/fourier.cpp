@@ -20,7 +20,8 @@ struct Twiddles {
 };
 }  // namespace
 
-std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double>& x, int max_order) {
+std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double>& x,
+                                                        int max_order) {
   const std::size_t M = x.size();
   std::vector<std::complex<double>> c(static_cast<std::size_t>(max_order) + 1, 0.0);
   if (M == 0) return c;
@@ -36,7 +37,8 @@ std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double
       k += static_cast<std::size_t>(n);
       if (k >= M) k %= M;
     }
-    c[static_cast<std::size_t>(n)] = std::complex<double>(static_cast<double>(2.0L * re / M), static_cast<double>(2.0L * im / M));
+    c[static_cast<std::size_t>(n)] = std::complex<double>(static_cast<double>(2.0L * re / M),
+                                                          static_cast<double>(2.0L * im / M));
   }
   return c;
 }
@@ -68,7 +70,8 @@ std::vector<double> calcTruncatedSeries(const std::vector<double>& x, int max_or
   if (M == 0) return y;
   const Twiddles tw(M);
   for (int n = 1; n <= max_order; ++n) {
-    const std::complex<double> cn = c[static_cast<std::size_t>(n)] * (lanczos ? lanczosSigma(n, max_order) : 1.0);
+    const std::complex<double> cn =
+        c[static_cast<std::size_t>(n)] * (lanczos ? lanczosSigma(n, max_order) : 1.0);
     std::size_t k = 0;
     for (std::size_t j = 0; j < M; ++j) {
       y[j] += cn.real() * tw.c[k] - cn.imag() * tw.s[k];
@@ -79,14 +82,17 @@ std::vector<double> calcTruncatedSeries(const std::vector<double>& x, int max_or
   return y;
 }
 
-double roughnessLevel_dB(double amplitude_m) { return 20.0 * std::log10(amplitude_m / 1e-6); }
+double roughnessLevel_dB(double amplitude_m) {
+  return 20.0 * std::log10(amplitude_m / 1e-6);
+}
 
 }  // namespace polywear::analysis
 
 namespace polywear::analysis {
 
-std::vector<double> updateOor(const std::vector<double>& oor, const std::vector<double>& wear, double k,
-                              int max_order, bool lanczos, std::vector<double>* filtered) {
+std::vector<double> updateOor(const std::vector<double>& oor, const std::vector<double>& wear,
+                              double k, int max_order, bool lanczos,
+                              std::vector<double>* filtered) {
   const std::vector<double> W = calcTruncatedSeries(wear, max_order, lanczos);
   std::vector<double> out(oor.size());
   for (std::size_t j = 0; j < oor.size(); ++j) out[j] = oor[j] - k * W[j];

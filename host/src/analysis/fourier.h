@@ -12,7 +12,8 @@ namespace polywear::analysis {
 /** c_n = (2/M) Σ_j x_j e^{−i n θ_j} for n = 0..max_order (c_0 is twice the mean), so that
 x(θ) ≈ c_0/2 + Σ_n Re(c_n e^{i n θ}). Amplitude of order n: |c_n|; the signal
 A sin(nθ + ϕ) has c_n = A e^{i(ϕ − π/2)}. **/
-std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double>& x, int max_order);
+std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double>& x,
+                                                        int max_order);
 
 /** Amplitude and phase of each order of A_n sin(nθ + ϕ_n), n = 1..max_order (index 0 unused). **/
 struct OrderSpectrum {
@@ -40,8 +41,9 @@ namespace polywear::analysis {
 /** One update of METHOD §3 step 4: W = truncated series of the averaged wear (mean
 removed, orders ≤ max_order, optional Lanczos), OOR_new = OOR − k·W. Returns OOR_new;
 `filtered_wear` (if not null) receives W. **/
-std::vector<double> updateOor(const std::vector<double>& oor, const std::vector<double>& averaged_wear,
-                              double amplification, int max_order, bool lanczos,
+std::vector<double> updateOor(const std::vector<double>& oor,
+                              const std::vector<double>& averaged_wear, double amplification,
+                              int max_order, bool lanczos,
                               std::vector<double>* filtered_wear = nullptr);
 
 }  // namespace polywear::analysis

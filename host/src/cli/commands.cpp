@@ -28,11 +28,11 @@ PluginHost loadPlugins(const GlobalOptions& g, bool warn) {
 /** The results folder of an MPI rank other than 0: a private temporary folder, removed
 at the end. Empty on rank 0 and without MPI. **/
 class ScratchResults {
-public:
+ public:
   explicit ScratchResults(int rank) {
     if (rank == 0) return;
-    path_ = fs::temp_directory_path() /
-            ("polywear_rank" + std::to_string(rank) + "_" + std::to_string(static_cast<long long>(::getpid())));
+    path_ = fs::temp_directory_path() / ("polywear_rank" + std::to_string(rank) + "_" +
+                                         std::to_string(static_cast<long long>(::getpid())));
   }
   ~ScratchResults() {
     std::error_code ec;
@@ -40,7 +40,7 @@ public:
   }
   const fs::path& path() const { return path_; }
 
-private:
+ private:
   fs::path path_;
 };
 
@@ -63,12 +63,17 @@ std::vector<Command> makeCommands(CLI::App& app, GlobalOptions& global) {
       RunOptions options;
     };
     auto s = std::make_shared<State>();
-    CLI::App* run = app.add_subcommand("run", "run an experiment (the built-in default when no file is given)");
+    CLI::App* run =
+        app.add_subcommand("run", "run an experiment (the built-in default when no file is given)");
     run->add_option("experiment", s->file, "experiment JSON file")->type_name("EXPERIMENT.json");
-    run->add_option("--out", s->out, "results folder (default results/<name>_<date-time>)")->type_name("DIR");
-    run->add_option("--set", s->options.overrides, "override a value by its JSON path, e.g. evolution.iterations=3")
+    run->add_option("--out", s->out, "results folder (default results/<name>_<date-time>)")
+        ->type_name("DIR");
+    run->add_option("--set", s->options.overrides,
+                    "override a value by its JSON path, e.g. evolution.iterations=3")
         ->type_name("KEY=VALUE");
-    run->add_option("--jobs,-j", s->options.jobs, "parallel jobs")->check(CLI::Range(1, 1024))->type_name("N");
+    run->add_option("--jobs,-j", s->options.jobs, "parallel jobs")
+        ->check(CLI::Range(1, 1024))
+        ->type_name("N");
     run->add_flag("--resume", s->options.resume, "continue an interrupted run in --out DIR");
     run->footer(experimentTypeList());
     commands.push_back({run, [s, &global] {
@@ -106,12 +111,16 @@ std::vector<Command> makeCommands(CLI::App& app, GlobalOptions& global) {
     };
     auto s = std::make_shared<State>();
     CLI::App* v = app.add_subcommand("validate", "check an experiment file without running it");
-    v->add_option("experiment", s->file, "experiment JSON file")->required()->type_name("EXPERIMENT.json");
-    v->add_option("--set", s->overrides, "override a value by its JSON path")->type_name("KEY=VALUE");
+    v->add_option("experiment", s->file, "experiment JSON file")
+        ->required()
+        ->type_name("EXPERIMENT.json");
+    v->add_option("--set", s->overrides, "override a value by its JSON path")
+        ->type_name("KEY=VALUE");
     v->add_flag("--print", s->print, "print the resolved configuration");
     commands.push_back({v, [s, &global] {
                           const PluginHost host = loadPlugins(global, true);
-                          const Experiment ex = loadExperiment(fs::path(s->file), s->overrides, host);
+                          const Experiment ex =
+                              loadExperiment(fs::path(s->file), s->overrides, host);
                           if (s->print)
                             std::cout << dumpJson(ex.config);
                           else
@@ -129,7 +138,8 @@ std::vector<Command> makeCommands(CLI::App& app, GlobalOptions& global) {
     auto s = std::make_shared<State>();
     CLI::App* p = app.add_subcommand("plugins", "list the plug-ins found, with their parameters");
     p->add_flag("--json", s->json, "machine-readable output");
-    p->add_flag("--check", s->check, "instantiate each plug-in with its defaults and make one call");
+    p->add_flag("--check", s->check,
+                "instantiate each plug-in with its defaults and make one call");
     commands.push_back({p, [s, &global] {
                           const PluginHost host = loadPlugins(global, false);
                           return runPluginsCommand(host, s->json, s->check);
@@ -144,15 +154,17 @@ std::vector<Command> makeCommands(CLI::App& app, GlobalOptions& global) {
     auto dir = std::make_shared<std::string>();
     CLI::App* p = app.add_subcommand("plot", "redraw the figures of a results folder");
     p->add_option("results", *dir, "results folder")->required()->type_name("RESULTS_DIR");
-    commands.push_back({p, [dir] {
-                          const fs::path figures = fs::path(*dir) / "figures";
-                          std::error_code ec;
-                          if (!fs::is_directory(figures, ec))
-                            throw InputError("", {{*dir, "no figures folder here; is it a polywear results folder?"}});
-                          const int failed = renderFigureScripts(figures);
-                          std::cout << "figures: " << figures.string() << "\n";
-                          return failed == 0 ? kExitOk : kExitRun;
-                        }});
+    commands.push_back(
+        {p, [dir] {
+           const fs::path figures = fs::path(*dir) / "figures";
+           std::error_code ec;
+           if (!fs::is_directory(figures, ec))
+             throw InputError("",
+                              {{*dir, "no figures folder here; is it a polywear results folder?"}});
+           const int failed = renderFigureScripts(figures);
+           std::cout << "figures: " << figures.string() << "\n";
+           return failed == 0 ? kExitOk : kExitRun;
+         }});
   }
 
   return commands;

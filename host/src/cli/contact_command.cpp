@@ -22,7 +22,8 @@ namespace {
 /** Sections of which a case gives exactly one: how the normal problem is loaded and how
 the shape of the contact is known. With `profiles` the contact geometry finds the contact
 point at `lateral_shift_m` and the load is the wheel's `vertical_load_N`. **/
-const std::vector<std::string> kNormalInputs = {"normal_force_N", "penetration_m", "vertical_load_N"};
+const std::vector<std::string> kNormalInputs = {"normal_force_N", "penetration_m",
+                                                "vertical_load_N"};
 const std::vector<std::string> kShapeInputs = {"curvatures_1_per_m", "semi_axes_m", "profiles"};
 
 }  // namespace
@@ -93,7 +94,8 @@ Json contactCaseSchema() {
   Json profiles = geometry::wheelsetGeometrySchema();
   profiles["x-optional"] = true;
   profiles["description"] =
-      "wheel and rail profiles on the track; the geometry gives the contact point and curvatures (with "
+      "wheel and rail profiles on the track; the geometry gives the contact point and curvatures "
+      "(with "
       "vertical_load_N and lateral_shift_m)";
   schema["properties"]["profiles"] = profiles;
   return schema;
@@ -136,7 +138,8 @@ void checkContactCase(const Json& c, const Json& schema, Diagnostics& diag) {
   requireExactlyOne(c, schema, kShapeInputs, diag);
   if (c.contains("profiles") != c.contains("vertical_load_N"))
     diag.add(c.contains("profiles") ? "/profiles" : "/vertical_load_N",
-             "profiles and vertical_load_N go together: the geometry gives the contact, the load its force");
+             "profiles and vertical_load_N go together: the geometry gives the contact, the load "
+             "its force");
   if (c.contains("profiles")) geometry::checkWheelsetGeometry(c["profiles"], "/profiles", diag);
   if (c.contains("penetration_m") && c.contains("semi_axes_m"))
     diag.add("/penetration_m",
@@ -408,18 +411,18 @@ int runContactCommand(const PluginHost& plugins, const fs::path& file, bool json
   model.check(model->solve(in, out, with_patch ? &buf : nullptr), "solve");
   Json report = reportOf(c, model.info(), out);
   if (c.contains("profiles")) {
-    report["geometry"] = {{"wheel", c["wheel"]},
-                          {"lateral_shift_m", c["lateral_shift_m"]},
-                          {"contact_lateral_position_m", where.y_rail_m},
-                          {"contact_lateral_position_on_wheel_m", where.y_wheel_m},
-                          {"rolling_radius_m", where.rolling_radius_m},
-                          {"contact_angle_deg", where.contact_angle_rad * 180.0 / 3.14159265358979323846},
-                          {"curvatures_1_per_m",
-                           {{"wheel_rolling", in.curvatures.wheel_rolling_1_per_m},
-                            {"wheel_transverse", in.curvatures.wheel_transverse_1_per_m},
-                            {"rail_transverse", in.curvatures.rail_transverse_1_per_m}}},
-                          {"two_point", where.two_point}};
-
+    report["geometry"] = {
+        {"wheel", c["wheel"]},
+        {"lateral_shift_m", c["lateral_shift_m"]},
+        {"contact_lateral_position_m", where.y_rail_m},
+        {"contact_lateral_position_on_wheel_m", where.y_wheel_m},
+        {"rolling_radius_m", where.rolling_radius_m},
+        {"contact_angle_deg", where.contact_angle_rad * 180.0 / 3.14159265358979323846},
+        {"curvatures_1_per_m",
+         {{"wheel_rolling", in.curvatures.wheel_rolling_1_per_m},
+          {"wheel_transverse", in.curvatures.wheel_transverse_1_per_m},
+          {"rail_transverse", in.curvatures.rail_transverse_1_per_m}}},
+        {"two_point", where.two_point}};
   }
   WearOutput worn;
   if (wear) {
@@ -434,8 +437,9 @@ int runContactCommand(const PluginHost& plugins, const fs::path& file, bool json
   } else {
     printText(file, model.info(), out);
     if (c.contains("profiles"))
-      std::cout << "geometry: contact at " << text(where.y_rail_m * 1e3) << " mm from the track centre, rolling radius "
-                << text(where.rolling_radius_m) << " m, contact angle "
+      std::cout << "geometry: contact at " << text(where.y_rail_m * 1e3)
+                << " mm from the track centre, rolling radius " << text(where.rolling_radius_m)
+                << " m, contact angle "
                 << text(where.contact_angle_rad * 180.0 / 3.14159265358979323846) << " deg"
                 << (where.two_point ? ", two-point contact" : "") << "\n";
     if (wear) printWearText(wear.info(), worn);
@@ -469,7 +473,8 @@ void addContactCommand(CLI::App& app, GlobalOptions& global, std::vector<Command
       "wheel_transverse, rail_rolling, rail_transverse} or semi_axes_m {a, b}; creepage "
       "{longitudinal,\n"
       "lateral, spin_1_per_m}; optionally wear {plugin, params}, evaluated on the solved "
-      "contact.\nInstead of the shape and the load: profiles {wheel_profile, rail_profile, gauge_m, ...} with\n"
+      "contact.\nInstead of the shape and the load: profiles {wheel_profile, rail_profile, "
+      "gauge_m, ...} with\n"
       "vertical_load_N, lateral_shift_m and wheel, solving geometry and contact together.\n"
       "Examples: models/contact/.");
   commands.push_back({c, [s, &global] {

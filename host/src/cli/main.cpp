@@ -14,17 +14,19 @@ int main(int argc, char** argv) {
   using namespace polywear;
   CLI::App app{"polywear " POLYWEAR_VERSION_STRING
                " — wheel polygonization (out-of-roundness) by wear simulation"};
-  app.set_version_flag("--version", std::string("polywear ") + POLYWEAR_VERSION_STRING + " (plug-in ABI " +
-                                        std::to_string(kAbiVersion) + ")");
+  app.set_version_flag("--version", std::string("polywear ") + POLYWEAR_VERSION_STRING +
+                                        " (plug-in ABI " + std::to_string(kAbiVersion) + ")");
   app.require_subcommand(1);
   app.fallthrough();  // global options may follow the subcommand
   app.footer(
-      "Experiment types: see `polywear run --help`. Plug-ins are looked up in --plugin-path folders,\n"
+      "Experiment types: see `polywear run --help`. Plug-ins are looked up in --plugin-path "
+      "folders,\n"
       "$POLYWEAR_PLUGIN_PATH, and the plugins folder beside the executable.\n"
       "Exit status: 0 done, 2 wrong input (nothing run), 3 run failed (finished work kept).");
 
   GlobalOptions global;
-  app.add_option("--plugin-path", global.plugin_path, "extra plug-in folder (repeatable)")->type_name("DIR");
+  app.add_option("--plugin-path", global.plugin_path, "extra plug-in folder (repeatable)")
+      ->type_name("DIR");
   app.add_flag("--quiet,-q", global.quiet, "no progress output");
 
   std::vector<Command> commands = makeCommands(app, global);

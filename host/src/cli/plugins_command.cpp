@@ -67,7 +67,8 @@ void smokeTestPlugin(const PluginHost& host, const PluginInfo& info) {
       in.contact.speed_m_s = 20.0;
       WearOutput out;
       w.check(w->evaluate(in, out), "evaluate");
-      if (!std::isfinite(out.depth_m)) throw PluginError(w.info(), "evaluate", "returned a non-finite depth");
+      if (!std::isfinite(out.depth_m))
+        throw PluginError(w.info(), "evaluate", "returned a non-finite depth");
       break;
     }
     case PluginKind::Excitation: {
@@ -108,7 +109,8 @@ int runPluginsCommand(const PluginHost& host, bool json, bool check) {
     list.push_back(row);
   }
   Json refused = Json::array();
-  for (const PluginRefusal& r : host.refusals()) refused.push_back({{"file", r.file.string()}, {"reason", r.reason}});
+  for (const PluginRefusal& r : host.refusals())
+    refused.push_back({{"file", r.file.string()}, {"reason", r.reason}});
   for (const PluginRefusal& r : host.refusals())
     std::cerr << "polywear: warning: refused " << r.file.string() << ": " << r.reason << "\n";
 
@@ -124,19 +126,24 @@ int runPluginsCommand(const PluginHost& host, bool json, bool check) {
     for (const Json& row : list) {
       if (row["kind"] != kindName(kind)) continue;
       any = true;
-      std::cout << "  " << row["name"].get<std::string>() << " " << row["version"].get<std::string>() << "  "
-                << row["summary"].get<std::string>() << "\n      " << row["file"].get<std::string>() << "\n";
+      std::cout << "  " << row["name"].get<std::string>() << " "
+                << row["version"].get<std::string>() << "  " << row["summary"].get<std::string>()
+                << "\n      " << row["file"].get<std::string>() << "\n";
       for (const Json& prm : row["parameters"]) {
         std::cout << "      - " << prm["name"].get<std::string>() << " ("
-                  << (prm["type"].is_string() ? prm["type"].get<std::string>() : prm["type"].dump()) << ")";
+                  << (prm["type"].is_string() ? prm["type"].get<std::string>() : prm["type"].dump())
+                  << ")";
         if (!prm["default"].is_null()) std::cout << " default " << prm["default"].dump();
-        if (!prm["range"].get<std::string>().empty()) std::cout << ", range " << prm["range"].get<std::string>();
-        else if (!prm["unit"].get<std::string>().empty()) std::cout << ", " << prm["unit"].get<std::string>();
+        if (!prm["range"].get<std::string>().empty())
+          std::cout << ", range " << prm["range"].get<std::string>();
+        else if (!prm["unit"].get<std::string>().empty())
+          std::cout << ", " << prm["unit"].get<std::string>();
         if (!prm["description"].get<std::string>().empty())
           std::cout << ": " << prm["description"].get<std::string>();
         std::cout << "\n";
       }
-      if (row.contains("check")) std::cout << "      check: " << row["check"].get<std::string>() << "\n";
+      if (row.contains("check"))
+        std::cout << "      check: " << row["check"].get<std::string>() << "\n";
     }
     if (!any) std::cout << "  (none)\n";
   }

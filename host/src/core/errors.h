@@ -21,7 +21,7 @@ struct Diagnostic {
 
 /** Collects input problems so that all of them are reported at once. **/
 class Diagnostics {
-public:
+ public:
   void add(std::string where, std::string message) {
     items_.push_back({std::move(where), std::move(message)});
   }
@@ -34,25 +34,25 @@ public:
   /** Throws InputError if anything was collected. **/
   void throwIfAny(const std::string& context = {}) const;
 
-private:
+ private:
   std::vector<Diagnostic> items_;
 };
 
 /** The input is wrong: nothing was run. Exit status 2. **/
 class InputError : public std::runtime_error {
-public:
+ public:
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
   InputError(const std::string& context, std::vector<Diagnostic> items);
   const std::vector<Diagnostic>& items() const { return items_; }
 
-private:
+ private:
   std::vector<Diagnostic> items_;
 };
 
 /** The run failed (a plug-in error, contact loss, integrator failure). Results
 finished so far are on disk. Exit status 3. **/
 class RunError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 

@@ -55,40 +55,43 @@ Json parseJsonText(const std::string& text, const std::string& source) {
     // it is, so look for it.
     const std::string what = e.what();
     const auto open = what.find('\''), close = what.rfind('\'');
-    const std::string token = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const std::string token =
+        open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
     const std::size_t at = token.empty() ? std::string::npos : text.find(token);
     std::size_t line = 0, col = 0;
     lineColumn(text, at == std::string::npos ? 0 : at + 1, line, col);
     std::ostringstream where;
     where << source << ':' << line << ':' << col;
-    throw InputError("", {{where.str(), "number out of range: " +
-                                            (token.size() > 40 ? token.substr(0, 37) + "..." : token)}});
+    throw InputError(
+        "", {{where.str(), "number out of range: " +
+                               (token.size() > 40 ? token.substr(0, 37) + "..." : token)}});
   }
 }
 
 std::string readTextFile(const fs::path& file) {
   std::error_code ec;
-  if (!fs::exists(file, ec))
-    throw InputError("", {{file.string(), "file not found"}});
+  if (!fs::exists(file, ec)) throw InputError("", {{file.string(), "file not found"}});
   if (fs::is_directory(file, ec))
     throw InputError("", {{file.string(), "is a folder, expected a file"}});
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("", {{file.string(), std::string("cannot read: ") + std::strerror(errno)}});
+  if (!in)
+    throw InputError("", {{file.string(), std::string("cannot read: ") + std::strerror(errno)}});
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
-Json readJsonFile(const fs::path& file) { return parseJsonText(readTextFile(file), file.string()); }
+Json readJsonFile(const fs::path& file) {
+  return parseJsonText(readTextFile(file), file.string());
+}
 
 void writeFileAtomic(const fs::path& file, const std::string& content) {
   static std::atomic<unsigned> counter{0};
   const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  const fs::path tmp = dir / ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()) +
-                              "." + std::to_string(counter++));
+  const fs::path tmp = dir / ("." + file.filename().string() + ".tmp." +
+                              std::to_string(::getpid()) + "." + std::to_string(counter++));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw RunError("cannot write " + file.string() + ": " + std::strerror(errno));
+  if (fd < 0) throw RunError("cannot write " + file.string() + ": " + std::strerror(errno));
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -115,6 +118,8 @@ void writeFileAtomic(const fs::path& file, const std::string& content) {
   }
 }
 
-std::string dumpJson(const Json& value) { return value.dump(2) + "\n"; }
+std::string dumpJson(const Json& value) {
+  return value.dump(2) + "\n";
+}
 
 }  // namespace polywear

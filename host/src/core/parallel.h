@@ -29,7 +29,8 @@ inline void parallelFor(std::size_t n, int jobs, const std::function<void(std::s
       }
     }
   };
-  const std::size_t threads = std::min<std::size_t>(n, jobs > 1 ? static_cast<std::size_t>(jobs) : 1);
+  const std::size_t threads =
+      std::min<std::size_t>(n, jobs > 1 ? static_cast<std::size_t>(jobs) : 1);
   if (threads <= 1) {
     worker();
   } else {

@@ -17,7 +17,8 @@ fs::path executableDir() {
 fs::path modelsDir() {
   std::error_code ec;
   if (const char* env = std::getenv("POLYWEAR_MODELS_DIR"); env && *env) return fs::path(env);
-  const fs::path installed = executableDir().parent_path() / POLYWEAR_INSTALL_DATA_SUBDIR / "models";
+  const fs::path installed =
+      executableDir().parent_path() / POLYWEAR_INSTALL_DATA_SUBDIR / "models";
   if (fs::is_directory(installed, ec)) return installed;
   return fs::path(POLYWEAR_SOURCE_MODELS_DIR);
 }

@@ -14,7 +14,8 @@ std::string formatDuration(double s) {
   if (s < 60) {
     std::snprintf(buf, sizeof buf, "%.1f s", s);
   } else if (s < 3600) {
-    std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+    std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s / 60),
+                  static_cast<int>(s) % 60);
   } else {
     std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s / 3600),
                   (static_cast<int>(s) % 3600) / 60);
@@ -53,7 +54,8 @@ void Progress::draw(bool force) {
   std::string line = task_;
   if (!status_.empty()) line += ": " + status_;
   char buf[160];
-  std::snprintf(buf, sizeof buf, " [%3.0f%%] elapsed %s", 100.0 * fraction, formatDuration(elapsed).c_str());
+  std::snprintf(buf, sizeof buf, " [%3.0f%%] elapsed %s", 100.0 * fraction,
+                formatDuration(elapsed).c_str());
   line += buf;
   if (fraction > 0.01 && fraction < 1.0)
     line += ", remaining ~" + formatDuration(elapsed * (1.0 - fraction) / fraction);
@@ -68,10 +70,11 @@ void Progress::draw(bool force) {
 void Progress::finish(const std::string& message) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (quiet_) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (tty_ && drawn_) std::cerr << "\r\033[K";
-  std::cerr << task_ << ": " << (message.empty() ? "done" : message) << " in " << formatDuration(elapsed)
-            << "\n";
+  std::cerr << task_ << ": " << (message.empty() ? "done" : message) << " in "
+            << formatDuration(elapsed) << "\n";
   drawn_ = false;
 }
 

@@ -8,7 +8,7 @@
 namespace polywear {
 
 class Progress {
-public:
+ public:
   explicit Progress(bool quiet = false);
 
   /** Starts a task of `total` units (e.g. revolutions of all iterations). **/
@@ -22,7 +22,7 @@ public:
   void note(const std::string& line);
   bool quiet() const { return quiet_; }
 
-private:
+ private:
   void draw(bool force);
   bool quiet_;
   bool tty_;

@@ -12,15 +12,23 @@ namespace {
 
 std::string typeOf(const Json& v) {
   switch (v.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::boolean: return "boolean";
+    case Json::value_t::null:
+      return "null";
+    case Json::value_t::boolean:
+      return "boolean";
     case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned: return "integer";
-    case Json::value_t::number_float: return "number";
-    case Json::value_t::string: return "string";
-    case Json::value_t::array: return "array";
-    case Json::value_t::object: return "object";
-    default: return "value";
+    case Json::value_t::number_unsigned:
+      return "integer";
+    case Json::value_t::number_float:
+      return "number";
+    case Json::value_t::string:
+      return "string";
+    case Json::value_t::array:
+      return "array";
+    case Json::value_t::object:
+      return "object";
+    default:
+      return "value";
   }
 }
 
@@ -114,7 +122,8 @@ void validateObject(const Json& schema, Json& v, const std::string& path, Diagno
                     const SchemaContext& ctx) {
   const Json empty = Json::object();
   const Json& props = schema.contains("properties") ? schema["properties"] : empty;
-  const Json* additional = schema.contains("additionalProperties") ? &schema["additionalProperties"] : nullptr;
+  const Json* additional =
+      schema.contains("additionalProperties") ? &schema["additionalProperties"] : nullptr;
   std::vector<std::string> names;
   for (const auto& [k, sub] : props.items()) {
     (void)sub;
@@ -128,9 +137,9 @@ void validateObject(const Json& schema, Json& v, const std::string& path, Diagno
       validateSchema(*additional, it.value(), childPath(path, key), diag, ctx);
     } else if (!(additional && additional->is_boolean() && additional->get<bool>())) {
       const std::string near = closestMatch(key, names);
-      diag.add(childPath(path, key),
-               near.empty() ? "unknown key; allowed keys: " + join(names, ", ")
-                            : "unknown key; did you mean '" + near + "'?");
+      diag.add(childPath(path, key), near.empty()
+                                         ? "unknown key; allowed keys: " + join(names, ", ")
+                                         : "unknown key; did you mean '" + near + "'?");
     }
   }
   std::set<std::string> required;
@@ -145,7 +154,8 @@ void validateObject(const Json& schema, Json& v, const std::string& path, Diagno
       std::string what;
       if (!types.empty()) what = join(types, " or ");
       if (sub.contains("unit")) what += " in " + sub["unit"].get<std::string>();
-      if (sub.contains("description")) what += (what.empty() ? "" : ": ") + sub["description"].get<std::string>();
+      if (sub.contains("description"))
+        what += (what.empty() ? "" : ": ") + sub["description"].get<std::string>();
       if (!what.empty()) msg += " (" + what + ")";
     }
     diag.add(path.empty() ? "/" : path, msg);
@@ -190,7 +200,8 @@ void validateSchema(const Json& schema, Json& v, const std::string& path, Diagno
     inner.search_dirs.insert(inner.search_dirs.begin(), file.parent_path());
     Diagnostics local;
     validateSchema(schema, v, path, local, inner);
-    for (const Diagnostic& d : local.items()) diag.add(d.where, d.message + " (in " + file.string() + ")");
+    for (const Diagnostic& d : local.items())
+      diag.add(d.where, d.message + " (in " + file.string() + ")");
     return;
   }
   const auto types = typesOf(schema);
@@ -198,7 +209,8 @@ void validateSchema(const Json& schema, Json& v, const std::string& path, Diagno
     bool ok = false;
     for (const std::string& t : types) ok = ok || matchesType(t, v);
     if (!ok) {
-      diag.add(path, "expected " + join(types, " or ") + ", got " + typeOf(v) + " " + shortValue(v));
+      diag.add(path,
+               "expected " + join(types, " or ") + ", got " + typeOf(v) + " " + shortValue(v));
       return;
     }
     // Integral floats given for integers are stored as integers.
@@ -207,13 +219,15 @@ void validateSchema(const Json& schema, Json& v, const std::string& path, Diagno
       v = static_cast<std::int64_t>(v.get<double>());
   }
   if (schema.contains("x-plugin") && v.is_object()) {
-    if (ctx.plugin_section) ctx.plugin_section(schema["x-plugin"].get<std::string>(), v, path, diag, ctx);
+    if (ctx.plugin_section)
+      ctx.plugin_section(schema["x-plugin"].get<std::string>(), v, path, diag, ctx);
     return;
   }
   checkEnum(schema, v, path, diag);
   if (v.is_number()) checkNumber(schema, v, path, diag);
   if (v.is_string()) {
-    if (schema.contains("minLength") && v.get<std::string>().size() < schema["minLength"].get<std::size_t>())
+    if (schema.contains("minLength") &&
+        v.get<std::string>().size() < schema["minLength"].get<std::size_t>())
       diag.add(path, "must not be empty");
     if (schema.value("format", "") == "file") {
       const std::string name = v.get<std::string>();
@@ -274,11 +288,27 @@ std::string describeRange(const Json& schema) {
 }
 
 void checkSchema(const Json& schema, const std::string& path, Diagnostics& diag) {
-  static const std::set<std::string> keywords = {
-      "type",     "default",   "minimum", "maximum",     "exclusiveMinimum",
-      "exclusiveMaximum", "enum", "unit", "description", "properties",
-      "required", "additionalProperties", "items", "minItems", "maxItems",
-      "format",   "x-plugin",  "x-file-or-object", "x-optional", "minLength", "title"};
+  static const std::set<std::string> keywords = {"type",
+                                                 "default",
+                                                 "minimum",
+                                                 "maximum",
+                                                 "exclusiveMinimum",
+                                                 "exclusiveMaximum",
+                                                 "enum",
+                                                 "unit",
+                                                 "description",
+                                                 "properties",
+                                                 "required",
+                                                 "additionalProperties",
+                                                 "items",
+                                                 "minItems",
+                                                 "maxItems",
+                                                 "format",
+                                                 "x-plugin",
+                                                 "x-file-or-object",
+                                                 "x-optional",
+                                                 "minLength",
+                                                 "title"};
   if (!schema.is_object()) {
     diag.add(path, "a schema must be an object");
     return;
@@ -296,7 +326,8 @@ void checkSchema(const Json& schema, const std::string& path, Diagnostics& diag)
         diag.add(path + "/properties", "must be an object");
         continue;
       }
-      for (const auto& [name, sub] : v.items()) checkSchema(sub, path + "/properties/" + name, diag);
+      for (const auto& [name, sub] : v.items())
+        checkSchema(sub, path + "/properties/" + name, diag);
     }
     if (k == "items") checkSchema(v, path + "/items", diag);
     if (k == "type") {

@@ -21,23 +21,24 @@ namespace polywear::geometry {
 
 /** One wheel on its rail at one (lateral shift, roll). **/
 struct WheelRailContact {
-  double z_touch_m = 0.0;          ///< see the file comment
-  double y_wheel_m = 0.0;          ///< lateral position of the contact point in W
-  double rolling_radius_m = 0.0;   ///< wheel radius at the contact point
+  double z_touch_m = 0.0;         ///< see the file comment
+  double y_wheel_m = 0.0;         ///< lateral position of the contact point in W
+  double rolling_radius_m = 0.0;  ///< wheel radius at the contact point
   /** Angle γ of the contact normal from W's z axis; positive when the normal force of
   the rail on the wheel points towards the track centre (tread slope, flange). **/
   double contact_angle_rad = 0.0;
-  double wheel_transverse_curvature_1_per_m = 0.0;  ///< convex positive (a hollow tread is negative)
-  double rail_transverse_curvature_1_per_m = 0.0;   ///< convex positive (crown R300 → 3.33)
-  double y_rail_m = 0.0;           ///< lateral position of the contact point in T (centred track)
-  bool two_point = false;          ///< a second, separate contact is within the tolerance
-  double second_gap_m = 0.0;       ///< gap at the second candidate point (+infinity if there is none)
+  double wheel_transverse_curvature_1_per_m =
+      0.0;                                         ///< convex positive (a hollow tread is negative)
+  double rail_transverse_curvature_1_per_m = 0.0;  ///< convex positive (crown R300 → 3.33)
+  double y_rail_m = 0.0;      ///< lateral position of the contact point in T (centred track)
+  bool two_point = false;     ///< a second, separate contact is within the tolerance
+  double second_gap_m = 0.0;  ///< gap at the second candidate point (+infinity if there is none)
 };
 
 /** Contact geometry of a wheelset on a track. Implementations precompute tables so
 that find() is cheap (it is called in every force evaluation). **/
 class ContactGeometry {
-public:
+ public:
   virtual ~ContactGeometry() = default;
 
   /** Contact of wheel `side` when the wheelset is shifted laterally by

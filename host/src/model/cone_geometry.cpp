@@ -4,9 +4,11 @@
 
 namespace polywear::model {
 
-ConeOnCrownGeometry::ConeOnCrownGeometry(const ConeOnCrownParams& p) : p_(p), angle_rad_(std::atan(p.conicity)) {}
+ConeOnCrownGeometry::ConeOnCrownGeometry(const ConeOnCrownParams& p)
+    : p_(p), angle_rad_(std::atan(p.conicity)) {}
 
-void ConeOnCrownGeometry::find(std::uint32_t side, double y, double roll, geometry::WheelRailContact& c) const {
+void ConeOnCrownGeometry::find(std::uint32_t side, double y, double roll,
+                               geometry::WheelRailContact& c) const {
   const double sigma = side == 0 ? 1.0 : -1.0;
   const double l = p_.contact_half_spacing_m;
   c.rolling_radius_m = p_.nominal_radius_m + sigma * p_.conicity * y;

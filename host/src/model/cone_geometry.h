@@ -26,14 +26,14 @@ struct ConeOnCrownParams {
 };
 
 class ConeOnCrownGeometry final : public geometry::ContactGeometry {
-public:
+ public:
   explicit ConeOnCrownGeometry(const ConeOnCrownParams& p);
   void find(std::uint32_t side, double lateral_shift_m, double roll_rad,
             geometry::WheelRailContact& out) const override;
   double centredRollingRadius() const override { return p_.nominal_radius_m; }
   double contactSpacing() const override { return 2.0 * p_.contact_half_spacing_m; }
 
-private:
+ private:
   ConeOnCrownParams p_;
   double angle_rad_;
 };

@@ -10,14 +10,17 @@ namespace polywear::model {
 namespace {
 /** A non-finite sample would reach the contact as a NaN penetration and be blamed on
 the contact plug-in (or, for the OOR, end up in the results): stop at its source. **/
-void checkFinite(const ExcitationHandle& e, const char* call, const char* quantity, const double* v, std::size_t n,
-                 double x0_m, double dx_m) {
+void checkFinite(const ExcitationHandle& e, const char* call, const char* quantity, const double* v,
+                 std::size_t n, double x0_m, double dx_m) {
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(v[i])) {
-      std::string where = dx_m > 0.0 ? " at track position " + formatNumber(x0_m + static_cast<double>(i) * dx_m) + " m"
-                                     : " at sample " + std::to_string(i) + " of " + std::to_string(n);
-      throw PluginError(e.info(), call, "returned a non-finite " + std::string(quantity) + " (" + formatNumber(v[i]) +
-                                            ")" + where);
+      std::string where =
+          dx_m > 0.0
+              ? " at track position " + formatNumber(x0_m + static_cast<double>(i) * dx_m) + " m"
+              : " at sample " + std::to_string(i) + " of " + std::to_string(n);
+      throw PluginError(e.info(), call,
+                        "returned a non-finite " + std::string(quantity) + " (" +
+                            formatNumber(v[i]) + ")" + where);
     }
 }
 }  // namespace
@@ -36,7 +39,8 @@ void ExcitationSet::prepare(const ExcitationSetup& setup) {
   }
 }
 
-std::shared_ptr<TrackInputs> ExcitationSet::sampleTrack(const ExcitationSetup& setup, double dx) const {
+std::shared_ptr<TrackInputs> ExcitationSet::sampleTrack(const ExcitationSetup& setup,
+                                                        double dx) const {
   auto inputs = std::make_shared<TrackInputs>();
   const double x0 = setup.track_start_m;
   const std::size_t n = static_cast<std::size_t>(std::ceil((setup.track_end_m - x0) / dx)) + 1;
@@ -86,7 +90,8 @@ std::array<std::vector<double>, 2> ExcitationSet::sampleWheels(std::size_t n) co
         const watchdog::Scope watch(e.info(), "sampleWheel", NAN, NAN);
         e.check(e->sampleWheel(side, n, part.data()), "sampleWheel");
       }
-      checkFinite(e, "sampleWheel", side == 0 ? "left wheel radius deviation" : "right wheel radius deviation",
+      checkFinite(e, "sampleWheel",
+                  side == 0 ? "left wheel radius deviation" : "right wheel radius deviation",
                   part.data(), n, 0.0, 0.0);
       for (std::size_t i = 0; i < n; ++i) out[side][i] += part[i];
     }

@@ -13,7 +13,7 @@ and rail contributions of all excitations add up; support factors multiply. **/
 namespace polywear::model {
 
 class ExcitationSet {
-public:
+ public:
   ExcitationSet() = default;
   /** `sections`: the resolved array of {plugin, params} sections. **/
   ExcitationSet(const PluginHost& host, const Json& sections);
@@ -31,7 +31,7 @@ public:
   bool acts(std::uint32_t channel) const { return (channels_ & channel) != 0; }
   std::size_t size() const { return items_.size(); }
 
-private:
+ private:
   std::vector<ExcitationHandle> items_;
   std::uint32_t channels_ = 0;
 };

@@ -107,18 +107,25 @@ void Simulation::initialize(const State& state) {
   if (settings_.fixed_step_s > 0.0 && limit > 0.0) {
     const double rate = system_.calcCreepDampingRate(state);
     if (rate * settings_.fixed_step_s > 0.9 * limit)
-      throw InputError("", {{"/integrator/fixed_step_s",
-                             "a fixed step of " + formatNumber(settings_.fixed_step_s) + " s is unstable here: the creep "
-                             "forces damp the wheelset at up to " + formatNumber(std::round(rate)) + " 1/s at " +
-                             formatNumber(system_.run().speed_m_s * 3.6) + " km/h, and " + settings_.method +
-                             " needs step × rate < " + formatNumber(limit) + "; use fixed_step_s <= " +
-                             significant(0.9 * limit / rate) + " s"}});
+      throw InputError(
+          "", {{"/integrator/fixed_step_s",
+                "a fixed step of " + formatNumber(settings_.fixed_step_s) +
+                    " s is unstable here: the creep "
+                    "forces damp the wheelset at up to " +
+                    formatNumber(std::round(rate)) + " 1/s at " +
+                    formatNumber(system_.run().speed_m_s * 3.6) + " km/h, and " + settings_.method +
+                    " needs step × rate < " + formatNumber(limit) +
+                    "; use fixed_step_s <= " + significant(0.9 * limit / rate) + " s"}});
   }
   integrator_->initialize(state);
 }
 
-const State& Simulation::state() const { return integrator_->getState(); }
-long long Simulation::stepsTaken() const { return steps_; }
+const State& Simulation::state() const {
+  return integrator_->getState();
+}
+long long Simulation::stepsTaken() const {
+  return steps_;
+}
 
 void Simulation::advanceTo(double t_end, const StepCallback& onStep) {
   StepRecord rec;
@@ -132,8 +139,8 @@ void Simulation::advanceTo(double t_end, const StepCallback& onStep) {
       status = integrator_->stepTo(t_end);
     } catch (const std::exception& e) {
       if (!system_.failure().empty()) throw RunError(system_.failure());
-      throw RunError("the integrator failed at t = " + formatNumber(t_before) + " s, track position " +
-                     formatNumber(position(t_before)) + " m: " + e.what());
+      throw RunError("the integrator failed at t = " + formatNumber(t_before) +
+                     " s, track position " + formatNumber(position(t_before)) + " m: " + e.what());
     }
     if (!system_.failure().empty()) throw RunError(system_.failure());
     const State& s = integrator_->getState();
@@ -146,19 +153,23 @@ void Simulation::advanceTo(double t_end, const StepCallback& onStep) {
     const Vector& y = s.getY();
     for (int i = 0; i < y.size(); ++i)
       if (!std::isfinite(y[i]))
-        throw RunError("the state became non-finite at t = " + formatNumber(s.getTime()) + " s, track position " +
-                       formatNumber(position(s.getTime())) + " m (a force or the step size is out of hand)");
+        throw RunError("the state became non-finite at t = " + formatNumber(s.getTime()) +
+                       " s, track position " + formatNumber(position(s.getTime())) +
+                       " m (a force or the step size is out of hand)");
     // Simbody clamps the step to the minimum and goes on, however far from the accuracy
     // it is; a run of such forced steps is how a failure to converge shows.
     if (settings_.fixed_step_s <= 0.0 && settings_.min_step_s > 0.0) {
-      const bool forced = s.getTime() - t_before <= settings_.min_step_s * (1.0 + 1e-6) && s.getTime() < t_end;
+      const bool forced =
+          s.getTime() - t_before <= settings_.min_step_s * (1.0 + 1e-6) && s.getTime() < t_end;
       forced_steps_ = forced ? forced_steps_ + 1 : 0;
       if (forced_steps_ >= kForcedStepLimit)
-        throw RunError("the integrator did not converge at t = " + formatNumber(s.getTime()) + " s, track position " +
-                       formatNumber(position(s.getTime())) + " m: " + std::to_string(kForcedStepLimit) +
-                       " steps in a row at integrator.min_step_s = " + formatNumber(settings_.min_step_s) +
-                       " s could not meet the accuracy " + formatNumber(settings_.accuracy) +
-                       " (a force that jumps, or one out of hand)");
+        throw RunError(
+            "the integrator did not converge at t = " + formatNumber(s.getTime()) +
+            " s, track position " + formatNumber(position(s.getTime())) +
+            " m: " + std::to_string(kForcedStepLimit) +
+            " steps in a row at integrator.min_step_s = " + formatNumber(settings_.min_step_s) +
+            " s could not meet the accuracy " + formatNumber(settings_.accuracy) +
+            " (a force that jumps, or one out of hand)");
     }
     ++steps_;
     system_.calcStepRecord(s, rec);
@@ -167,8 +178,9 @@ void Simulation::advanceTo(double t_end, const StepCallback& onStep) {
       for (std::uint32_t side = 0; side < 2; ++side)
         if (!rec.contact[side].in_contact) {
           onStep(rec, s);
-          throw ContactLossError(std::string(side == 0 ? "left" : "right") + " wheel lost contact at t = " +
-                                     formatNumber(rec.time_s) + " s, track position " +
+          throw ContactLossError(std::string(side == 0 ? "left" : "right") +
+                                     " wheel lost contact at t = " + formatNumber(rec.time_s) +
+                                     " s, track position " +
                                      formatNumber(rec.contact[side].track_position_m) + " m",
                                  rec.time_s, rec.contact[side].track_position_m, side);
         }

@@ -19,9 +19,9 @@ struct IntegratorSettings {
   /** rk2 | rk3 | rk_merson | rk_feldberg | verlet | euler | semi_explicit_euler2 | cpodes **/
   std::string method = "rk_merson";
   double fixed_step_s = 2.5e-4;  ///< > 0: fixed step; 0: error-controlled
-  double accuracy = 1e-6;     ///< relative accuracy when error-controlled
-  double max_step_s = 0.0;    ///< 0: no limit
-  double min_step_s = 0.0;    ///< 0: no limit; else a smaller step needed is a run error
+  double accuracy = 1e-6;        ///< relative accuracy when error-controlled
+  double max_step_s = 0.0;       ///< 0: no limit
+  double min_step_s = 0.0;       ///< 0: no limit; else a smaller step needed is a run error
   int internal_step_limit = 100000;
 };
 
@@ -33,8 +33,9 @@ IntegratorSettings integratorSettingsFrom(const Json& section);
 
 /** Contact lost at a step while flight phases are not allowed. **/
 class ContactLossError : public RunError {
-public:
-  ContactLossError(const std::string& message, double time, double track_position, std::uint32_t wheel)
+ public:
+  ContactLossError(const std::string& message, double time, double track_position,
+                   std::uint32_t wheel)
       : RunError(message), time_s(time), track_position_m(track_position), side(wheel) {}
   double time_s;
   double track_position_m;
@@ -42,7 +43,7 @@ public:
 };
 
 class Simulation {
-public:
+ public:
   Simulation(WheelsetSystem& system, const IntegratorSettings& settings);
   ~Simulation();
 
@@ -60,7 +61,7 @@ public:
   const SimTK::State& state() const;
   long long stepsTaken() const;
 
-private:
+ private:
   WheelsetSystem& system_;
   IntegratorSettings settings_;
   std::unique_ptr<SimTK::Integrator> integrator_;

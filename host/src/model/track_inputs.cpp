@@ -9,10 +9,14 @@ constexpr double kTwoPi = 6.283185307179586476925;
 
 /** Catmull–Rom cubic through p1 (t = 0) and p2 (t = 1). **/
 inline double catmullRom(double p0, double p1, double p2, double p3, double t) {
-  return p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
+  return p1 + 0.5 * t *
+                  (p2 - p0 +
+                   t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
 }
 inline double catmullRomSlope(double p0, double p1, double p2, double p3, double t) {
-  return 0.5 * (p2 - p0 + t * (2.0 * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) + 3.0 * t * (3.0 * (p1 - p2) + p3 - p0)));
+  return 0.5 * (p2 - p0 +
+                t * (2.0 * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) +
+                     3.0 * t * (3.0 * (p1 - p2) + p3 - p0)));
 }
 }  // namespace
 

@@ -12,7 +12,7 @@ namespace polywear::model {
 
 /** A 2π-periodic function on n uniform points θ_i = 2π i / n. **/
 class PeriodicGrid {
-public:
+ public:
   PeriodicGrid() = default;
   explicit PeriodicGrid(std::vector<double> values);
   /** Value at any angle (unwrapped angles welcome). **/
@@ -20,14 +20,14 @@ public:
   const std::vector<double>& values() const { return values_; }
   bool empty() const { return values_.empty(); }
 
-private:
+ private:
   std::vector<double> values_;
   double inv_step_ = 0.0;
 };
 
 /** Samples x0 + i·dx, i < n, of a function of track position. **/
 class TrackGrid {
-public:
+ public:
   TrackGrid() = default;
   TrackGrid(double x0_m, double dx_m, std::vector<double> values);
   /** Value and slope d/dx at x; outside the sampled range the end values hold. **/
@@ -39,10 +39,12 @@ public:
   }
   bool empty() const { return values_.empty(); }
   double start() const { return x0_; }
-  double end() const { return values_.empty() ? x0_ : x0_ + dx_ * static_cast<double>(values_.size() - 1); }
+  double end() const {
+    return values_.empty() ? x0_ : x0_ + dx_ * static_cast<double>(values_.size() - 1);
+  }
   const std::vector<double>& values() const { return values_; }
 
-private:
+ private:
   double x0_ = 0.0, dx_ = 1.0, inv_dx_ = 1.0;
   std::vector<double> values_;
 };

@@ -123,7 +123,8 @@ Json vehicleModelSchema() {
 
 void checkVehicleModel(const Json& m, const std::string& path, Diagnostics& diag) {
   if (m["wheel_rail_geometry"]["type"] == "profiles")
-    geometry::checkWheelsetGeometry(m["wheel_rail_geometry"]["profiles"], path + "/wheel_rail_geometry/profiles", diag);
+    geometry::checkWheelsetGeometry(m["wheel_rail_geometry"]["profiles"],
+                                    path + "/wheel_rail_geometry/profiles", diag);
   const Json& cone = m["wheel_rail_geometry"]["cone_on_crown"];
   if (m["wheel_rail_geometry"]["type"] == "cone_on_crown") {
     const double rt = cone["wheel_transverse_radius_m"].get<double>();
@@ -133,7 +134,8 @@ void checkVehicleModel(const Json& m, const std::string& path, Diagnostics& diag
       diag.add(path + "/wheel_rail_geometry/cone_on_crown/wheel_transverse_radius_m",
                "a hollow tread of radius " + cone["wheel_transverse_radius_m"].dump() +
                    " m conforms to (or is tighter than) the rail crown of radius " +
-                   cone["rail_crown_radius_m"].dump() + " m; its magnitude must exceed the crown radius");
+                   cone["rail_crown_radius_m"].dump() +
+                   " m; its magnitude must exceed the crown radius");
   }
 }
 

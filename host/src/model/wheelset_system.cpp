@@ -23,7 +23,9 @@ Rotation bushingFrame() {
 }
 
 /** Slider frame whose x axis is ground z. **/
-Rotation verticalSliderFrame() { return Rotation(-Pi / 2, YAxis); }
+Rotation verticalSliderFrame() {
+  return Rotation(-Pi / 2, YAxis);
+}
 
 /** Planar frame: x = ground y (lateral), y = ground z (vertical), z = ground x (roll axis). **/
 Rotation planarFrame() {
@@ -239,7 +241,8 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
   // Material velocities at the contact point: wheel, and rail (moving back at −V; its
   // irregularity enters as surface velocity V·d/dx, i.e. as a relative yaw and pitch).
   const Vec3 v_wheel = v_O + cross(w_W, r_OC);
-  const Vec3 v_rail = v_S + cross(w_S, rec.point_G - p_S) + Vec3(-V, V * dy_irr, V * dz_irr + vz_pad);
+  const Vec3 v_rail =
+      v_S + cross(w_S, rec.point_G - p_S) + Vec3(-V, V * dy_irr, V * dz_irr + vz_pad);
   const Vec3 dv = v_wheel - v_rail;
 
   ContactInput& in = rec.input;
@@ -278,38 +281,45 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
   if (!std::isfinite(o.normal_force_N) || !std::isfinite(o.force_longitudinal_N) ||
       !std::isfinite(o.force_lateral_N) || !std::isfinite(o.spin_moment_Nm)) {
     fail(std::string("contact plug-in '") + c.info().name + "' (" + c.info().file.string() +
-         ") returned a non-finite force " + where(t, x_track) + " (N = " + formatNumber(o.normal_force_N) +
-         " N, Fx = " + formatNumber(o.force_longitudinal_N) + " N, Fy = " + formatNumber(o.force_lateral_N) + " N)");
+         ") returned a non-finite force " + where(t, x_track) + " (N = " +
+         formatNumber(o.normal_force_N) + " N, Fx = " + formatNumber(o.force_longitudinal_N) +
+         " N, Fy = " + formatNumber(o.force_lateral_N) + " N)");
     rec.output = ContactOutput{};
     return;
   }
-  rec.force_G = o.normal_force_N * Vec3(n) + o.force_longitudinal_N * Vec3(x_C) + o.force_lateral_N * y_C;
+  rec.force_G =
+      o.normal_force_N * Vec3(n) + o.force_longitudinal_N * Vec3(x_C) + o.force_lateral_N * y_C;
   rec.moment_G = o.spin_moment_Nm * Vec3(n);
 }
 
 namespace {
 
 class ContactForce final : public Force::Custom::Implementation {
-public:
+ public:
   ContactForce(const WheelsetSystem::Impl* impl, std::uint32_t side) : impl_(impl), side_(side) {}
-  void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override {
+  void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
+                 Vector&) const override {
     ++impl_->evaluations;
     const ContactRecord& rec = impl_->cachedCompute(s, side_);
     if (!rec.in_contact) return;
     const WheelsetSystem::Impl::Kinematics& k = impl_->kinematics(s);
-    bodyForces[impl_->wheelset_ix] += SpatialVec(cross(rec.point_G - k.p_O, rec.force_G) + rec.moment_G, rec.force_G);
+    bodyForces[impl_->wheelset_ix] +=
+        SpatialVec(cross(rec.point_G - k.p_O, rec.force_G) + rec.moment_G, rec.force_G);
     if (impl_->model->rail_pads.enabled) {
       // Rail body origin: on the sleeper at the rail's lateral place, moved by the pad.
       const double sigma = side_ == 0 ? 1.0 : -1.0;
-      const Vec3 p_R = k.p_S + Rotation(k.roll_s, XAxis) * Vec3(0, sigma * impl_->rail_half_spacing, k.q_pad[side_]);
-      bodyForces[impl_->rail_ix[side_]] -= SpatialVec(cross(rec.point_G - p_R, rec.force_G) + rec.moment_G, rec.force_G);
+      const Vec3 p_R = k.p_S + Rotation(k.roll_s, XAxis) *
+                                   Vec3(0, sigma * impl_->rail_half_spacing, k.q_pad[side_]);
+      bodyForces[impl_->rail_ix[side_]] -=
+          SpatialVec(cross(rec.point_G - p_R, rec.force_G) + rec.moment_G, rec.force_G);
     } else {
-      bodyForces[impl_->sleeper_ix] -= SpatialVec(cross(rec.point_G - k.p_S, rec.force_G) + rec.moment_G, rec.force_G);
+      bodyForces[impl_->sleeper_ix] -=
+          SpatialVec(cross(rec.point_G - k.p_S, rec.force_G) + rec.moment_G, rec.force_G);
     }
   }
   Real calcPotentialEnergy(const State&) const override { return 0; }  // energy not tracked
 
-private:
+ private:
   const WheelsetSystem::Impl* impl_;
   std::uint32_t side_;
 };
@@ -317,9 +327,10 @@ private:
 /** Three-axis spring-dampers at both axle ends to the frame running at V, with the
 vertical preload, and the traction torque. **/
 class SuspensionForce final : public Force::Custom::Implementation {
-public:
+ public:
   explicit SuspensionForce(const WheelsetSystem::Impl* impl) : impl_(impl) {}
-  void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override {
+  void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
+                 Vector&) const override {
     const SuspensionParams& p = impl_->model->suspension;
     const WheelsetSystem::Impl::Kinematics& k = impl_->kinematics(s);
     const Vec3& p_O = k.p_O;
@@ -333,62 +344,76 @@ public:
       Vec3 frame, frame_vel;
       impl_->frameAttachment(s.getTime(), sigma, frame, frame_vel);
       const Vec3 d = pos - frame, dv = vel - frame_vel;
-      const Vec3 F(-p.stiffness_longitudinal_N_per_m * d[0] - p.damping_longitudinal_N_s_per_m * dv[0],
-                   -p.stiffness_lateral_N_per_m * d[1] - p.damping_lateral_N_s_per_m * dv[1],
-                   -p.preload_N - p.stiffness_vertical_N_per_m * d[2] - p.damping_vertical_N_s_per_m * dv[2]);
+      const Vec3 F(
+          -p.stiffness_longitudinal_N_per_m * d[0] - p.damping_longitudinal_N_s_per_m * dv[0],
+          -p.stiffness_lateral_N_per_m * d[1] - p.damping_lateral_N_s_per_m * dv[1],
+          -p.preload_N - p.stiffness_vertical_N_per_m * d[2] -
+              p.damping_vertical_N_s_per_m * dv[2]);
       total += SpatialVec(cross(r, F), F);
     }
-    if (impl_->traction_torque_Nm != 0.0) total[0] += impl_->traction_torque_Nm * (R_GW * Vec3(0, 1, 0));
+    if (impl_->traction_torque_Nm != 0.0)
+      total[0] += impl_->traction_torque_Nm * (R_GW * Vec3(0, 1, 0));
     bodyForces[impl_->wheelset_ix] += total;
   }
   Real calcPotentialEnergy(const State& s) const override {
     const SuspensionParams& p = impl_->model->suspension;
-    const Vec3 d = impl_->kinematics(s).p_O - Vec3(impl_->suspension_ref_x, 0, impl_->suspension_ref_z);
-    return p.stiffness_longitudinal_N_per_m * d[0] * d[0] + p.stiffness_lateral_N_per_m * d[1] * d[1] +
-           p.stiffness_vertical_N_per_m * d[2] * d[2] + 2.0 * p.preload_N * d[2];
+    const Vec3 d =
+        impl_->kinematics(s).p_O - Vec3(impl_->suspension_ref_x, 0, impl_->suspension_ref_z);
+    return p.stiffness_longitudinal_N_per_m * d[0] * d[0] +
+           p.stiffness_lateral_N_per_m * d[1] * d[1] + p.stiffness_vertical_N_per_m * d[2] * d[2] +
+           2.0 * p.preload_N * d[2];
   }
 
-private:
+ private:
   const WheelsetSystem::Impl* impl_;
 };
 
 /** Ballast under the sleeper (with the support stiffness factor of the excitation),
 and rail pads under the rails. **/
 class TrackForce final : public Force::Custom::Implementation {
-public:
+ public:
   explicit TrackForce(const WheelsetSystem::Impl* impl) : impl_(impl) {}
-  void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
+  void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
+                 Vector& mobilityForces) const override {
     const SleeperParams& p = impl_->model->sleeper;
     const double x_track = impl_->run->track_start_m + impl_->run->speed_m_s * s.getTime();
-    const double factor = impl_->inputs->support_factor.empty() ? 1.0 : impl_->inputs->support_factor.value(x_track);
+    const double factor =
+        impl_->inputs->support_factor.empty() ? 1.0 : impl_->inputs->support_factor.value(x_track);
     const WheelsetSystem::Impl::Kinematics& k = impl_->kinematics(s);
     const int su = impl_->su;
     if (impl_->sleeper_planar) {  // u = [roll, lateral, vertical]
-      mobilityForces[su] += -p.ballast_stiffness_roll_N_m_per_rad * k.roll_s - p.ballast_damping_roll_N_m_s_per_rad * k.wroll_s;
-      mobilityForces[su + 1] += -p.ballast_stiffness_lateral_N_per_m * k.y_s - p.ballast_damping_lateral_N_s_per_m * k.vy_s;
-      mobilityForces[su + 2] +=
-          -factor * p.ballast_stiffness_vertical_N_per_m * k.z_s - p.ballast_damping_vertical_N_s_per_m * k.vz_s;
+      mobilityForces[su] += -p.ballast_stiffness_roll_N_m_per_rad * k.roll_s -
+                            p.ballast_damping_roll_N_m_s_per_rad * k.wroll_s;
+      mobilityForces[su + 1] += -p.ballast_stiffness_lateral_N_per_m * k.y_s -
+                                p.ballast_damping_lateral_N_s_per_m * k.vy_s;
+      mobilityForces[su + 2] += -factor * p.ballast_stiffness_vertical_N_per_m * k.z_s -
+                                p.ballast_damping_vertical_N_s_per_m * k.vz_s;
     } else {
-      mobilityForces[su] +=
-          -factor * p.ballast_stiffness_vertical_N_per_m * k.z_s - p.ballast_damping_vertical_N_s_per_m * k.vz_s;
+      mobilityForces[su] += -factor * p.ballast_stiffness_vertical_N_per_m * k.z_s -
+                            p.ballast_damping_vertical_N_s_per_m * k.vz_s;
     }
     if (impl_->model->rail_pads.enabled) {
       const RailPadParams& r = impl_->model->rail_pads;
       for (int side = 0; side < 2; ++side)
-        mobilityForces[impl_->ru[side]] += -r.stiffness_N_per_m * k.q_pad[side] - r.damping_N_s_per_m * k.u_pad[side];
+        mobilityForces[impl_->ru[side]] +=
+            -r.stiffness_N_per_m * k.q_pad[side] - r.damping_N_s_per_m * k.u_pad[side];
     }
   }
   Real calcPotentialEnergy(const State&) const override { return 0; }  // energy not tracked
 
-private:
+ private:
   const WheelsetSystem::Impl* impl_;
 };
 
 }  // namespace
 
-WheelsetSystem::WheelsetSystem(const VehicleModel& model, const RunSettings& run, ContactHandle left,
-                               ContactHandle right)
-    : model_(model), run_(run), matter_(system_), forces_(system_), impl_(std::make_unique<Impl>()) {
+WheelsetSystem::WheelsetSystem(const VehicleModel& model, const RunSettings& run,
+                               ContactHandle left, ContactHandle right)
+    : model_(model),
+      run_(run),
+      matter_(system_),
+      forces_(system_),
+      impl_(std::make_unique<Impl>()) {
   if (!(run_.speed_m_s > 0.0)) throw InputError("", {{"/speed_kmh", "must be > 0"}});
   impl_->model = &model_;
   impl_->run = &run_;
@@ -399,30 +424,35 @@ WheelsetSystem::WheelsetSystem(const VehicleModel& model, const RunSettings& run
   matter_.setShowDefaultGeometry(false);
 
   const WheelsetParams& w = model_.wheelset;
-  const Body::Rigid wheelsetBody(MassProperties(
-      w.mass_kg, Vec3(0), Inertia(w.roll_inertia_kg_m2, w.spin_inertia_kg_m2, w.yaw_inertia_kg_m2)));
-  impl_->wheelset = MobilizedBody::Bushing(matter_.Ground(), Transform(bushingFrame()), wheelsetBody,
-                                           Transform(bushingFrame()));
+  const Body::Rigid wheelsetBody(
+      MassProperties(w.mass_kg, Vec3(0),
+                     Inertia(w.roll_inertia_kg_m2, w.spin_inertia_kg_m2, w.yaw_inertia_kg_m2)));
+  impl_->wheelset = MobilizedBody::Bushing(matter_.Ground(), Transform(bushingFrame()),
+                                           wheelsetBody, Transform(bushingFrame()));
 
   const SleeperParams& sp = model_.sleeper;
   const double roll_inertia = sp.roll_dof ? sp.roll_inertia_kg_m2 : 1.0;
-  const Body::Rigid sleeperBody(MassProperties(sp.mass_kg, Vec3(0), Inertia(roll_inertia, 1.0, 1.0)));
+  const Body::Rigid sleeperBody(
+      MassProperties(sp.mass_kg, Vec3(0), Inertia(roll_inertia, 1.0, 1.0)));
   impl_->sleeper_planar = sp.lateral_dof || sp.roll_dof;
   if (impl_->sleeper_planar) {
-    MobilizedBody::Planar planar(matter_.Ground(), Transform(planarFrame()), sleeperBody, Transform(planarFrame()));
+    MobilizedBody::Planar planar(matter_.Ground(), Transform(planarFrame()), sleeperBody,
+                                 Transform(planarFrame()));
     impl_->sleeper = planar;
     if (!sp.roll_dof) Constraint::ConstantCoordinate(planar, MobilizerQIndex(0), 0.0);
     if (!sp.lateral_dof) Constraint::ConstantCoordinate(planar, MobilizerQIndex(1), 0.0);
   } else {
-    impl_->sleeper = MobilizedBody::Slider(matter_.Ground(), Transform(verticalSliderFrame()), sleeperBody,
-                                           Transform(verticalSliderFrame()));
+    impl_->sleeper = MobilizedBody::Slider(matter_.Ground(), Transform(verticalSliderFrame()),
+                                           sleeperBody, Transform(verticalSliderFrame()));
   }
   if (model_.rail_pads.enabled) {
-    const Body::Rigid railBody(MassProperties(model_.rail_pads.rail_mass_kg, Vec3(0), Inertia(1.0)));
+    const Body::Rigid railBody(
+        MassProperties(model_.rail_pads.rail_mass_kg, Vec3(0), Inertia(1.0)));
     for (std::uint32_t side = 0; side < 2; ++side) {
       const double sigma = side == 0 ? 1.0 : -1.0;
       impl_->rails[side] = MobilizedBody::Slider(
-          impl_->sleeper, Transform(verticalSliderFrame(), Vec3(0, sigma * impl_->rail_half_spacing, 0)), railBody,
+          impl_->sleeper,
+          Transform(verticalSliderFrame(), Vec3(0, sigma * impl_->rail_half_spacing, 0)), railBody,
           Transform(verticalSliderFrame()));
     }
   }
@@ -430,7 +460,8 @@ WheelsetSystem::WheelsetSystem(const VehicleModel& model, const RunSettings& run
   impl_->wheelset_ix = impl_->wheelset.getMobilizedBodyIndex();
   impl_->sleeper_ix = impl_->sleeper.getMobilizedBodyIndex();
   if (model_.rail_pads.enabled)
-    for (int side = 0; side < 2; ++side) impl_->rail_ix[side] = impl_->rails[side].getMobilizedBodyIndex();
+    for (int side = 0; side < 2; ++side)
+      impl_->rail_ix[side] = impl_->rails[side].getMobilizedBodyIndex();
   Force::UniformGravity(forces_, matter_, Vec3(0, 0, -model_.gravity_m_per_s2));
   Force::Custom(forces_, new SuspensionForce(impl_.get()));
   Force::Custom(forces_, new TrackForce(impl_.get()));
@@ -456,12 +487,22 @@ void WheelsetSystem::setTrackInputs(std::shared_ptr<const TrackInputs> inputs) {
   impl_->inputs = inputs ? std::move(inputs) : std::make_shared<TrackInputs>();
 }
 
-void WheelsetSystem::setWheelOor(std::uint32_t side, PeriodicGrid oor) { impl_->oor[side] = std::move(oor); }
-const PeriodicGrid& WheelsetSystem::wheelOor(std::uint32_t side) const { return impl_->oor[side]; }
+void WheelsetSystem::setWheelOor(std::uint32_t side, PeriodicGrid oor) {
+  impl_->oor[side] = std::move(oor);
+}
+const PeriodicGrid& WheelsetSystem::wheelOor(std::uint32_t side) const {
+  return impl_->oor[side];
+}
 
-const std::string& WheelsetSystem::failure() const { return impl_->failure; }
-void WheelsetSystem::clearFailure() { impl_->failure.clear(); }
-long long WheelsetSystem::forceEvaluations() const { return impl_->evaluations; }
+const std::string& WheelsetSystem::failure() const {
+  return impl_->failure;
+}
+void WheelsetSystem::clearFailure() {
+  impl_->failure.clear();
+}
+long long WheelsetSystem::forceEvaluations() const {
+  return impl_->evaluations;
+}
 
 double WheelsetSystem::nominalSpinRate() const {
   return run_.speed_m_s / model_.geometry->centredRollingRadius();
@@ -474,7 +515,8 @@ double WheelsetSystem::calcCreepDampingRate(const State& s) const {
     ContactRecord rec;
     impl_->compute(s, side, rec);
     if (!rec.in_contact) continue;
-    const double gab = model_.material.shear_modulus_Pa * rec.output.semi_axis_a_m * rec.output.semi_axis_b_m;
+    const double gab =
+        model_.material.shear_modulus_Pa * rec.output.semi_axis_a_m * rec.output.semi_axis_b_m;
     f11 += gab * rec.output.c11;
     f22 += gab * rec.output.c22;
     r = rec.rolling_radius_m;
@@ -510,7 +552,9 @@ void WheelsetSystem::calcStepRecord(const State& s, StepRecord& r) const {
   r.sleeper_roll_rad = impl_->sleeperRoll(s);
 }
 
-long long WheelsetSystem::recordCacheHits() const { return impl_->cache_hits; }
+long long WheelsetSystem::recordCacheHits() const {
+  return impl_->cache_hits;
+}
 
 State WheelsetSystem::initialState(double t0, double theta0) {
   Impl& im = *impl_;
@@ -524,7 +568,8 @@ State WheelsetSystem::initialState(double t0, double theta0) {
 
   // Vertical positions of the track under the static load (ballast natural length at 0).
   const double x0 = run_.track_start_m + V * t0;
-  const double factor = im.inputs->support_factor.empty() ? 1.0 : im.inputs->support_factor.value(x0);
+  const double factor =
+      im.inputs->support_factor.empty() ? 1.0 : im.inputs->support_factor.value(x0);
   const double rail_mass = model_.rail_pads.enabled ? model_.rail_pads.rail_mass_kg : 0.0;
   const double ballast_load = 2.0 * Q + (model_.sleeper.mass_kg + 2.0 * rail_mass) * g;
   const double z_s = -ballast_load / (factor * model_.sleeper.ballast_stiffness_vertical_N_per_m);
@@ -533,7 +578,8 @@ State WheelsetSystem::initialState(double t0, double theta0) {
   else
     im.sleeper.setOneQ(s, 0, z_s);
   if (model_.rail_pads.enabled)
-    for (MobilizedBody::Slider& rail : im.rails) rail.setOneQ(s, 0, -(Q + rail_mass * g) / model_.rail_pads.stiffness_N_per_m);
+    for (MobilizedBody::Slider& rail : im.rails)
+      rail.setOneQ(s, 0, -(Q + rail_mass * g) / model_.rail_pads.stiffness_N_per_m);
 
   // Traction: the creepage that carries the torque, or the torque that holds the creepage.
   double xi = 0.0;
@@ -555,8 +601,10 @@ State WheelsetSystem::initialState(double t0, double theta0) {
     double N = Q / cg;
     ContactOutput out;
     const ContactHandle& c = im.contact[side];
-    const std::string who = std::string("contact plug-in '") + c.info().name + "' (" + c.info().file.string() + ")";
-    const std::string at = where(s.getTime(), rec.track_position_m) + " (static equilibrium at the start)";
+    const std::string who =
+        std::string("contact plug-in '") + c.info().name + "' (" + c.info().file.string() + ")";
+    const std::string at =
+        where(s.getTime(), rec.track_position_m) + " (static equilibrium at the start)";
     for (int it = 0; it < 20; ++it) {
       in.normal_input = NormalInput::Force;
       in.normal_force_N = N;
@@ -568,10 +616,13 @@ State WheelsetSystem::initialState(double t0, double theta0) {
       if (!solved) throw RunError(who + " failed " + at + ": " + c->lastError());
       if (!std::isfinite(out.normal_force_N) || !std::isfinite(out.penetration_m) ||
           !std::isfinite(out.force_longitudinal_N) || !std::isfinite(out.force_lateral_N))
-        throw RunError(who + " returned a non-finite result " + at + " (N = " + formatNumber(out.normal_force_N) +
-                       " N, penetration = " + formatNumber(out.penetration_m) + " m, Fx = " +
-                       formatNumber(out.force_longitudinal_N) + " N, Fy = " + formatNumber(out.force_lateral_N) + " N)");
-      const double N_new = (Q - out.force_lateral_N * sigma * std::sin(rec.geometry.contact_angle_rad)) / cg;
+        throw RunError(who + " returned a non-finite result " + at +
+                       " (N = " + formatNumber(out.normal_force_N) +
+                       " N, penetration = " + formatNumber(out.penetration_m) +
+                       " m, Fx = " + formatNumber(out.force_longitudinal_N) +
+                       " N, Fy = " + formatNumber(out.force_lateral_N) + " N)");
+      const double N_new =
+          (Q - out.force_lateral_N * sigma * std::sin(rec.geometry.contact_angle_rad)) / cg;
       if (std::abs(N_new - N) < 1e-9 * N) break;
       N = N_new;
     }
@@ -594,9 +645,11 @@ State WheelsetSystem::initialState(double t0, double theta0) {
       const double T = run_.traction.torque_Nm;
       const double limit = 2.0 * model_.material.friction_coefficient * Q * r0;
       if (std::abs(T) >= 0.98 * limit)
-        throw InputError("", {{"/traction/torque_Nm", "torque " + formatNumber(T) + " N m is beyond what adhesion carries (" +
-                                                          formatNumber(limit) + " N m at μ = " +
-                                                          formatNumber(model_.material.friction_coefficient) + ")"}});
+        throw InputError(
+            "", {{"/traction/torque_Nm",
+                  "torque " + formatNumber(T) + " N m is beyond what adhesion carries (" +
+                      formatNumber(limit) +
+                      " N m at μ = " + formatNumber(model_.material.friction_coefficient) + ")"}});
       // Secant on the creepage; torque falls with creepage (Kalker's sign).
       double a = 0.0, fa = torqueOf(a) - T;
       double b = -1e-4 * (T > 0 ? 1 : -1), fb = torqueOf(b) - T;
@@ -625,7 +678,8 @@ State WheelsetSystem::initialState(double t0, double theta0) {
     im.frameAttachment(t0, -1.0, fr, vr);
     if (model_.suspension.frame_follows_track) {
       im.wheelset.setOneQ(s, kLateral, 0.5 * (fl[1] + fr[1]));
-      im.wheelset.setOneQ(s, kYaw, -(fl[0] - fr[0]) / (2.0 * model_.suspension.lateral_half_spacing_m));
+      im.wheelset.setOneQ(s, kYaw,
+                          -(fl[0] - fr[0]) / (2.0 * model_.suspension.lateral_half_spacing_m));
       im.wheelset.setOneU(s, kLateral, 0.5 * (vl[1] + vr[1]));
     }
   }
@@ -639,7 +693,8 @@ State WheelsetSystem::initialState(double t0, double theta0) {
     ContactRecord l, r;
     im.compute(s, 0, l);
     im.compute(s, 1, r);
-    const double zl = z + l.penetration_vertical_m - dz_l;  // height at which the left penetration is dz_l
+    const double zl =
+        z + l.penetration_vertical_m - dz_l;  // height at which the left penetration is dz_l
     const double zr = z + r.penetration_vertical_m - dz_r;
     const double z_new = 0.5 * (zl + zr);
     const double roll_new = roll + (zl - zr) / (2.0 * im.rail_half_spacing);

@@ -49,13 +49,13 @@ struct RunSettings {
 
 /** Everything about one contact at one instant. **/
 struct ContactRecord {
-  double wheel_angle_rad = 0.0;     ///< material angle at the contact (unwrapped spin angle)
-  double track_position_m = 0.0;    ///< x_track of the contact point
-  double lateral_shift_m = 0.0;     ///< wheelset relative to this rail
+  double wheel_angle_rad = 0.0;   ///< material angle at the contact (unwrapped spin angle)
+  double track_position_m = 0.0;  ///< x_track of the contact point
+  double lateral_shift_m = 0.0;   ///< wheelset relative to this rail
   double penetration_vertical_m = 0.0;
-  double oor_m = 0.0;               ///< radius deviation at the contact
-  double rail_vertical_m = 0.0;     ///< rail irregularity at the contact
-  double rolling_radius_m = 0.0;    ///< including the OOR
+  double oor_m = 0.0;             ///< radius deviation at the contact
+  double rail_vertical_m = 0.0;   ///< rail irregularity at the contact
+  double rolling_radius_m = 0.0;  ///< including the OOR
   bool in_contact = false;
   geometry::WheelRailContact geometry;
   ContactInput input;
@@ -78,9 +78,10 @@ struct StepRecord {
 };
 
 class WheelsetSystem {
-public:
+ public:
   /** The contact objects (one per wheel) are owned by the system. **/
-  WheelsetSystem(const VehicleModel& model, const RunSettings& run, ContactHandle left, ContactHandle right);
+  WheelsetSystem(const VehicleModel& model, const RunSettings& run, ContactHandle left,
+                 ContactHandle right);
   ~WheelsetSystem();
   WheelsetSystem(const WheelsetSystem&) = delete;
   WheelsetSystem& operator=(const WheelsetSystem&) = delete;
@@ -129,7 +130,7 @@ wheels): the stiffness an explicit integrator must resolve. **/
 
   struct Impl;
 
-private:
+ private:
   VehicleModel model_;
   RunSettings run_;
   SimTK::MultibodySystem system_;
@@ -139,6 +140,13 @@ private:
 };
 
 /** Index of the wheelset's q and u entries of the Bushing mobilizer. **/
-enum WheelsetCoordinate { kYaw = 0, kRoll = 1, kSpin = 2, kVertical = 3, kLongitudinal = 4, kLateral = 5 };
+enum WheelsetCoordinate {
+  kYaw = 0,
+  kRoll = 1,
+  kSpin = 2,
+  kVertical = 3,
+  kLongitudinal = 4,
+  kLateral = 5
+};
 
 }  // namespace polywear::model

@@ -1,9 +1,9 @@
 #include "plugins/plugin_host.h"
 
+#include <dlfcn.h>
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
 #include <cctype>
-#include <dlfcn.h>
 
 #include "core/text.h"
 
@@ -21,8 +21,8 @@ std::vector<boost::dll::shared_library>& loadedLibraries() {
 bool validName(const char* name) {
   if (name == nullptr || *name == '\0') return false;
   for (const char* p = name; *p; ++p)
-    if (!(std::islower(static_cast<unsigned char>(*p)) || std::isdigit(static_cast<unsigned char>(*p)) ||
-          *p == '_'))
+    if (!(std::islower(static_cast<unsigned char>(*p)) ||
+          std::isdigit(static_cast<unsigned char>(*p)) || *p == '_'))
       return false;
   return true;
 }
@@ -32,9 +32,11 @@ bool validKind(PluginKind k) {
 }
 }  // namespace
 
-PluginError::PluginError(const PluginInfo& info, const std::string& call, const std::string& message)
-    : RunError(std::string(kindName(info.kind)) + " plug-in '" + info.name + "' (" + info.file.string() +
-               ") failed in " + call + ": " + (message.empty() ? "no message" : message)) {}
+PluginError::PluginError(const PluginInfo& info, const std::string& call,
+                         const std::string& message)
+    : RunError(std::string(kindName(info.kind)) + " plug-in '" + info.name + "' (" +
+               info.file.string() + ") failed in " + call + ": " +
+               (message.empty() ? "no message" : message)) {}
 
 PluginKind pluginKindFromName(const std::string& name) {
   if (name == "contact") return PluginKind::Contact;
@@ -48,7 +50,8 @@ PluginHost::PluginHost(const std::vector<fs::path>& search_dirs) : dirs_(search_
     std::error_code ec;
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.is_regular_file(ec) && entry.path().extension() == ".so") files.push_back(entry.path());
+      if (entry.is_regular_file(ec) && entry.path().extension() == ".so")
+        files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) load(f);
   }
@@ -57,7 +60,8 @@ PluginHost::PluginHost(const std::vector<fs::path>& search_dirs) : dirs_(search_
 bool PluginHost::load(const fs::path& path) {
   std::error_code ec;
   const fs::path file = fs::weakly_canonical(path, ec);
-  if (std::find(loaded_files_.begin(), loaded_files_.end(), file) != loaded_files_.end()) return true;
+  if (std::find(loaded_files_.begin(), loaded_files_.end(), file) != loaded_files_.end())
+    return true;
   loaded_files_.push_back(file);
   auto refuse = [&](const std::string& reason) {
     refusals_.push_back({file, reason});
@@ -80,11 +84,13 @@ bool PluginHost::load(const fs::path& path) {
   if (d == nullptr) return refuse("the entry point returned no descriptor");
   // The first two fields are the only ones whose place is guaranteed across versions.
   if (d->abi_version != kAbiVersion)
-    return refuse("plug-in ABI version mismatch: expected " + std::to_string(kAbiVersion) + ", found " +
-                  std::to_string(d->abi_version) + " (rebuild the plug-in against this polywear SDK)");
+    return refuse("plug-in ABI version mismatch: expected " + std::to_string(kAbiVersion) +
+                  ", found " + std::to_string(d->abi_version) +
+                  " (rebuild the plug-in against this polywear SDK)");
   if (d->descriptor_size != sizeof(PluginDescriptor))
-    return refuse("plug-in descriptor size mismatch: expected " + std::to_string(sizeof(PluginDescriptor)) +
-                  " bytes, found " + std::to_string(d->descriptor_size));
+    return refuse("plug-in descriptor size mismatch: expected " +
+                  std::to_string(sizeof(PluginDescriptor)) + " bytes, found " +
+                  std::to_string(d->descriptor_size));
   if (!validName(d->name))
     return refuse("invalid plug-in name '" + std::string(d->name ? d->name : "") +
                   "' (use lower-case letters, digits and '_')");
@@ -115,7 +121,8 @@ bool PluginHost::load(const fs::path& path) {
     } else {
       it->second.push_back(file);
     }
-    return refuse("duplicate plug-in name '" + name + "': already provided by " + other.file.string());
+    return refuse("duplicate plug-in name '" + name + "': already provided by " +
+                  other.file.string());
   }
   loadedLibraries().push_back(std::move(lib));
   plugins_.push_back(std::move(info));
@@ -142,8 +149,9 @@ const PluginInfo& PluginHost::require(PluginKind kind, const std::string& name,
     if (dup != name) continue;
     std::vector<std::string> list;
     for (const fs::path& f : files) list.push_back(f.string());
-    throw InputError("", {{where, "plug-in name '" + name + "' is provided by more than one library: " +
-                                      join(list, ", ") + "; remove all but one"}});
+    throw InputError("",
+                     {{where, "plug-in name '" + name + "' is provided by more than one library: " +
+                                  join(list, ", ") + "; remove all but one"}});
   }
   if (const PluginInfo* p = find(kind, name)) return *p;
   const std::vector<std::string> available = names(kind);
@@ -200,8 +208,9 @@ void* PluginHost::create(PluginKind kind, const Json& section, const PluginInfo*
   char error[2048] = {0};
   void* object = info->descriptor->create(params.c_str(), error, sizeof error);
   if (object == nullptr)
-    throw InputError("", {{std::string(kindName(kind)) + " plug-in '" + name + "' (" + info->file.string() + ")",
-                           std::string("could not be created: ") + (error[0] ? error : "no message")}});
+    throw InputError(
+        "", {{std::string(kindName(kind)) + " plug-in '" + name + "' (" + info->file.string() + ")",
+              std::string("could not be created: ") + (error[0] ? error : "no message")}});
   return object;
 }
 

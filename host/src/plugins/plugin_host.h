@@ -6,8 +6,8 @@ object a plug-in made is destroyed while its code is still mapped. A library is
 trusted only after its ABI version and descriptor size match this host. **/
 #pragma once
 
-#include <filesystem>
 #include <deque>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,14 +41,14 @@ struct PluginRefusal {
 
 /** A plug-in call failed at run time: names the plug-in and its file. Exit status 3. **/
 class PluginError : public RunError {
-public:
+ public:
   PluginError(const PluginInfo& info, const std::string& call, const std::string& message);
 };
 
 /** Owns one plug-in object and destroys it through its library. **/
 template <class I>
 class PluginObjectHandle {
-public:
+ public:
   PluginObjectHandle() = default;
   PluginObjectHandle(const PluginInfo* info, I* object) : info_(info), object_(object) {}
   PluginObjectHandle(PluginObjectHandle&& o) noexcept : info_(o.info_), object_(o.object_) {
@@ -77,7 +77,7 @@ public:
     if (!ok) throw PluginError(*info_, call, object_->lastError());
   }
 
-private:
+ private:
   void reset() {
     if (object_) info_->descriptor->destroy(static_cast<void*>(object_));
     object_ = nullptr;
@@ -91,7 +91,7 @@ using WearHandle = PluginObjectHandle<WearModel>;
 using ExcitationHandle = PluginObjectHandle<Excitation>;
 
 class PluginHost {
-public:
+ public:
   /** Loads every library in the given folders (see pluginSearchPath). **/
   explicit PluginHost(const std::vector<std::filesystem::path>& search_dirs);
 
@@ -108,7 +108,8 @@ public:
 
   /** Like find, but an unknown or duplicated name is an InputError whose message lists
   the available names of that kind. **/
-  const PluginInfo& require(PluginKind kind, const std::string& name, const std::string& where) const;
+  const PluginInfo& require(PluginKind kind, const std::string& name,
+                            const std::string& where) const;
 
   /** Names of the loaded plug-ins of one kind, sorted. **/
   std::vector<std::string> names(PluginKind kind) const;
@@ -123,7 +124,7 @@ public:
   WearHandle createWear(const Json& section) const;
   ExcitationHandle createExcitation(const Json& section) const;
 
-private:
+ private:
   void* create(PluginKind kind, const Json& section, const PluginInfo*& info) const;
 
   std::vector<std::filesystem::path> dirs_;

@@ -33,8 +33,9 @@ bool runGnuplot(const fs::path& dir, const std::string& script) {
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
     if (!warned_missing.exchange(true))
-      std::cerr << "polywear: warning: gnuplot not found; figure scripts are written but not rendered "
-                   "(install gnuplot-nox and run `polywear plot RESULTS_DIR`)\n";
+      std::cerr
+          << "polywear: warning: gnuplot not found; figure scripts are written but not rendered "
+             "(install gnuplot-nox and run `polywear plot RESULTS_DIR`)\n";
     return false;
   }
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
@@ -88,7 +89,8 @@ bool Figure::render(const ResultsDir& dir) const {
   }
   fs::remove(dir.figuresDir() / tmp_png, ec);
   if (!ok && !warned_missing.load())
-    std::cerr << "polywear: warning: gnuplot failed on " << (dir.figuresDir() / (name_ + ".gp")).string() << "\n";
+    std::cerr << "polywear: warning: gnuplot failed on "
+              << (dir.figuresDir() / (name_ + ".gp")).string() << "\n";
   return ok;
 }
 

@@ -12,7 +12,7 @@ self-contained in figures/: NAME.gp reads only files beside it, so `polywear plo
 namespace polywear {
 
 class Figure {
-public:
+ public:
   /** `name` is the file stem; width and height in pixels. **/
   explicit Figure(std::string name, int width_px = 1000, int height_px = 650);
 
@@ -27,7 +27,7 @@ public:
   stderr) if gnuplot is missing or fails; the script and data stay for later. **/
   bool render(const ResultsDir& dir) const;
 
-private:
+ private:
   std::string name_;
   int width_, height_;
   std::vector<std::pair<std::string, std::string>> data_;  // file name, content

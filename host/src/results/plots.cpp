@@ -5,7 +5,8 @@
 namespace polywear {
 
 namespace {
-std::size_t columnIndex(const CsvTable& t, const std::string& name, const std::vector<std::string>& names) {
+std::size_t columnIndex(const CsvTable& t, const std::string& name,
+                        const std::vector<std::string>& names) {
   (void)t;
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return i + 1;  // gnuplot columns count from 1
@@ -34,13 +35,14 @@ bool renderLinePlots(const ResultsDir& dir, const std::string& name, const CsvTa
   if (panels.size() > 1) script += "set multiplot layout " + std::to_string(panels.size()) + ",1\n";
   script += "set key top right\n";
   for (const LinePlot& p : panels) {
-    script += "set title " + gnuplotQuote(p.title) + "\nset xlabel " + gnuplotQuote(p.x_label) + "\nset ylabel " +
-              gnuplotQuote(p.y_label) + "\n" + p.extra + "\nplot ";
+    script += "set title " + gnuplotQuote(p.title) + "\nset xlabel " + gnuplotQuote(p.x_label) +
+              "\nset ylabel " + gnuplotQuote(p.y_label) + "\n" + p.extra + "\nplot ";
     for (std::size_t i = 0; i < p.series.size(); ++i) {
       if (i) script += ", ";
-      script += gnuplotQuote(file) + " using " + std::to_string(columnIndex(subset, p.x_column, used)) + ":" +
-                std::to_string(columnIndex(subset, p.series[i].column, used)) + " with lines lw 1.5 title " +
-                gnuplotQuote(p.series[i].label);
+      script += gnuplotQuote(file) + " using " +
+                std::to_string(columnIndex(subset, p.x_column, used)) + ":" +
+                std::to_string(columnIndex(subset, p.series[i].column, used)) +
+                " with lines lw 1.5 title " + gnuplotQuote(p.series[i].label);
     }
     script += "\n";
     if (!p.extra.empty()) script += "unset logscale; unset object; unset label; set autoscale\n";

@@ -69,8 +69,12 @@ std::string CsvTable::render(const char* sep, bool comment_header) const {
   return out;
 }
 
-std::string CsvTable::csv() const { return render(",", false); }
-std::string CsvTable::dat() const { return render(" ", true); }
+std::string CsvTable::csv() const {
+  return render(",", false);
+}
+std::string CsvTable::dat() const {
+  return render(" ", true);
+}
 
 ResultsDir::ResultsDir(fs::path root) : root_(std::move(root)) {
   std::error_code ec;
@@ -93,7 +97,8 @@ ResultsDir::ResultsDir(fs::path root) : root_(std::move(root)) {
   }
   std::remove(probe.c_str());
   if (!ok)
-    throw InputError("", {{root_.string(), std::string("results folder is not writable: ") + std::strerror(err)}});
+    throw InputError("", {{root_.string(),
+                           std::string("results folder is not writable: ") + std::strerror(err)}});
   removeStaleTemporaries();
 }
 
@@ -104,8 +109,9 @@ void ResultsDir::removeStaleTemporaries() const {
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       const std::string name = e.path().filename().string();
-      const bool temporary = name.size() > 1 && name[0] == '.' &&
-                             (name.find(".tmp.") != std::string::npos || name.rfind(".write-probe.", 0) == 0);
+      const bool temporary =
+          name.size() > 1 && name[0] == '.' &&
+          (name.find(".tmp.") != std::string::npos || name.rfind(".write-probe.", 0) == 0);
       std::error_code ignored;
       if (temporary && e.is_regular_file(ignored)) fs::remove(e.path(), ignored);
     }

@@ -14,7 +14,7 @@ namespace polywear {
 
 /** A tidy table: one column per quantity, the unit in its name ("angle_deg"). **/
 class CsvTable {
-public:
+ public:
   CsvTable& add(std::string name, std::vector<double> values);
   CsvTable& addText(std::string name, std::vector<std::string> values);
   std::size_t rows() const;
@@ -25,7 +25,7 @@ public:
   /** Whitespace-separated with a '#' header, for gnuplot. **/
   std::string dat() const;
 
-private:
+ private:
   struct Column {
     std::string name;
     std::vector<double> numbers;
@@ -37,7 +37,7 @@ private:
 };
 
 class ResultsDir {
-public:
+ public:
   /** Creates the folder (and figures/). Throws InputError when it cannot be created or
   written, so that a run fails before any long work starts. **/
   explicit ResultsDir(std::filesystem::path root);
@@ -51,7 +51,7 @@ public:
   void writeJson(const std::string& relative, const Json& value) const;
   void writeCsv(const std::string& relative, const CsvTable& table) const;
 
-private:
+ private:
   void removeStaleTemporaries() const;
   std::filesystem::path root_;
 };

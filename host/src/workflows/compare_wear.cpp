@@ -112,7 +112,8 @@ void run(RunContext& ctx) {
   for (int guard = 0; guard < 1000 && !acc[0][0]->complete(); ++guard) {
     sim.advanceTo(t_target, [&](const model::StepRecord& r, const SimTK::State&) {
       const double theta = r.contact[0].wheel_angle_rad;
-      ctx.progress.update(theta / (2 * kPi), "revolution " + formatNumber(std::floor(theta / (2 * kPi) * 10) / 10));
+      ctx.progress.update(theta / (2 * kPi),
+                          "revolution " + formatNumber(std::floor(theta / (2 * kPi) * 10) / 10));
       if (theta < window - 0.1) return;
       for (int w = 0; w < 2; ++w)
         for (std::size_t k = 0; k < K; ++k) {
@@ -128,7 +129,8 @@ void run(RunContext& ctx) {
 
   const char* wheel_names[2] = {"left", "right"};
   std::vector<double> angle(M);
-  for (std::size_t j = 0; j < M; ++j) angle[j] = 360.0 * static_cast<double>(j) / static_cast<double>(M);
+  for (std::size_t j = 0; j < M; ++j)
+    angle[j] = 360.0 * static_cast<double>(j) / static_cast<double>(M);
   Json per_model = Json::array();
   Json corr[2];
   CsvTable table;
@@ -144,7 +146,9 @@ void run(RunContext& ctx) {
       for (std::size_t j = 0; j < M; ++j) norm[j] = r > 0 ? fluct[k][j] / r : 0.0;
       normalised[w].push_back(norm);
       const std::string p = std::string(wheel_names[w]) + "_" + labels[k];
-      table.add(p + "_wear_depth_m", avg).add(p + "_fluctuation_m", fluct[k]).add(p + "_normalised", norm);
+      table.add(p + "_wear_depth_m", avg)
+          .add(p + "_fluctuation_m", fluct[k])
+          .add(p + "_normalised", norm);
       double mean = 0;
       for (double v : avg) mean += v;
       mean /= static_cast<double>(M);
@@ -155,7 +159,8 @@ void run(RunContext& ctx) {
                              {"mean_depth_m", mean},
                              {"fluctuation_rms_m", r},
                              {"fluctuation_to_mean", mean != 0 ? r / mean : 0.0},
-                             {"mean_index_N_per_m2", samples > 0 ? index_sum[k] / static_cast<double>(samples) : 0.0}});
+                             {"mean_index_N_per_m2",
+                              samples > 0 ? index_sum[k] / static_cast<double>(samples) : 0.0}});
     }
     corr[w] = Json::array();
     for (std::size_t a = 0; a < K; ++a) {
@@ -169,31 +174,34 @@ void run(RunContext& ctx) {
   for (int w = 0; w < 2; ++w)
     for (const Json& row : corr[w])
       for (const Json& v : row) min_corr = std::min(min_corr, v.get<double>());
-  ctx.results.writeJson("summary.json", {{"type", "compare_wear"},
-                                         {"models", per_model},
-                                         {"labels", labels},
-                                         {"correlation", {{"left", corr[0]}, {"right", corr[1]}}},
-                                         {"min_correlation", min_corr},
-                                         {"revolutions", revolutions},
-                                         {"files", {"wear_compare.csv", "figures/wear_compare.png"}}});
+  ctx.results.writeJson("summary.json",
+                        {{"type", "compare_wear"},
+                         {"models", per_model},
+                         {"labels", labels},
+                         {"correlation", {{"left", corr[0]}, {"right", corr[1]}}},
+                         {"min_correlation", min_corr},
+                         {"revolutions", revolutions},
+                         {"files", {"wear_compare.csv", "figures/wear_compare.png"}}});
 
   std::vector<Series> raw, norm;
   for (const std::string& l : labels) {
     raw.push_back({"left_" + l + "_fluctuation_m", l});
     norm.push_back({"left_" + l + "_normalised", l});
   }
-  renderLinePlots(ctx.results, "wear_compare", table,
-                  {{"raw", "Wear fluctuation per model (left wheel, mean removed)", "angle_deg", "wheel angle [deg]",
-                    "wear depth per passage [m]", raw, "set xrange [0:360]\nset xtics 30"},
-                   {"norm", "Normalised by each model's RMS: the shapes to compare", "angle_deg", "wheel angle [deg]",
-                    "fluctuation / RMS [-]", norm, "set xrange [0:360]\nset xtics 30"}},
-                  1100, 380);
+  renderLinePlots(
+      ctx.results, "wear_compare", table,
+      {{"raw", "Wear fluctuation per model (left wheel, mean removed)", "angle_deg",
+        "wheel angle [deg]", "wear depth per passage [m]", raw, "set xrange [0:360]\nset xtics 30"},
+       {"norm", "Normalised by each model's RMS: the shapes to compare", "angle_deg",
+        "wheel angle [deg]", "fluctuation / RMS [-]", norm, "set xrange [0:360]\nset xtics 30"}},
+      1100, 380);
 }
 
 }  // namespace
 
 ExperimentType compareWearExperiment() {
-  return {"compare_wear", "one contact history evaluated by several wear models: fluctuations and correlation",
+  return {"compare_wear",
+          "one contact history evaluated by several wear models: fluctuations and correlation",
           &schema, &check, &run};
 }
 

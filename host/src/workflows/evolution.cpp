@@ -33,7 +33,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 Json schema() {
   return experimentSchema(
-      {{"wear", Json::parse(R"json({"type": "object", "x-plugin": "wear", "default": {"plugin": "kth"},
+      {{"wear",
+        Json::parse(R"json({"type": "object", "x-plugin": "wear", "default": {"plugin": "kth"},
                                     "description": "wear model {plugin, params}"})json")},
        {"evolution", Json::parse(R"json({"type": "object", "properties": {
           "iterations": {"type": "integer", "minimum": 1, "maximum": 100000, "default": 10,
@@ -57,13 +58,16 @@ Json schema() {
 void check(const Json& config, Diagnostics& diag) {
   checkSimulationSections(config, diag);
   const Json& e = config["evolution"];
-  const int M = e["points_per_revolution"], n = e["max_order"], revs = e["revolutions"], seg = e["segments"];
+  const int M = e["points_per_revolution"], n = e["max_order"], revs = e["revolutions"],
+            seg = e["segments"];
   if (n >= M / 2)
-    diag.add("/evolution/max_order", "got " + std::to_string(n) + ", must be below points_per_revolution / 2 (" +
+    diag.add("/evolution/max_order", "got " + std::to_string(n) +
+                                         ", must be below points_per_revolution / 2 (" +
                                          std::to_string(M / 2) + ")");
   if (seg > revs)
-    diag.add("/evolution/segments", "got " + std::to_string(seg) + ", must not exceed revolutions (" +
-                                        std::to_string(revs) + ")");
+    diag.add("/evolution/segments", "got " + std::to_string(seg) +
+                                        ", must not exceed revolutions (" + std::to_string(revs) +
+                                        ")");
 }
 
 /** Results of one finished iteration i (i ≥ 1), or the initial state (i = 0). **/
@@ -106,8 +110,8 @@ std::string checkpointName(int i) {
 }
 
 /** Writes every result file from the history (iterations 0..k). **/
-void writeResults(RunContext& ctx, const std::vector<IterationState>& history, int max_order, const Json& status,
-                  bool figures) {
+void writeResults(RunContext& ctx, const std::vector<IterationState>& history, int max_order,
+                  const Json& status, bool figures) {
   const std::size_t M = history.front().oor[0].size();
   const char* wheels[2] = {"left", "right"};
   std::vector<double> orders;
@@ -140,8 +144,12 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
     }
   }
   CsvTable orders_table;
-  orders_table.add("iteration", o_it).addText("wheel", o_wheel).add("order", o_ord).add("amplitude_um", o_amp)
-      .add("level_dB", o_lev).add("phase_deg", o_ph);
+  orders_table.add("iteration", o_it)
+      .addText("wheel", o_wheel)
+      .add("order", o_ord)
+      .add("amplitude_um", o_amp)
+      .add("level_dB", o_lev)
+      .add("phase_deg", o_ph);
   ctx.results.writeCsv("oor_orders.csv", orders_table);
 
   // OOR and wear versus angle, long format.
@@ -161,15 +169,19 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
   oor_table.add("iteration", it).addText("wheel", wh).add("angle_deg", ang).add("oor_um", oor_um);
   ctx.results.writeCsv("oor_vs_angle.csv", oor_table);
   CsvTable wear_table;
-  wear_table.add("iteration", it).addText("wheel", wh).add("angle_deg", ang).add("wear_depth_m", wear)
+  wear_table.add("iteration", it)
+      .addText("wheel", wh)
+      .add("angle_deg", ang)
+      .add("wear_depth_m", wear)
       .add("wear_fluctuation_m", wearf);
   ctx.results.writeCsv("wear_vs_angle.csv", wear_table);
 
-  Json summary = {{"type", "evolution"},
-                  {"orders", orders},
-                  {"iterations_done", history.back().iteration},
-                  {"left", {{"amplitude_um", amp[0]}, {"level_dB", lev[0]}, {"phase_deg", phs[0]}}},
-                  {"right", {{"amplitude_um", amp[1]}, {"level_dB", lev[1]}, {"phase_deg", phs[1]}}}};
+  Json summary = {
+      {"type", "evolution"},
+      {"orders", orders},
+      {"iterations_done", history.back().iteration},
+      {"left", {{"amplitude_um", amp[0]}, {"level_dB", lev[0]}, {"phase_deg", phs[0]}}},
+      {"right", {{"amplitude_um", amp[1]}, {"level_dB", lev[1]}, {"phase_deg", phs[1]}}}};
   for (const auto& [k, v] : status.items()) summary[k] = v;
   double wall = 0;
   for (const IterationState& s : history) wall += s.wall_s;
@@ -180,9 +192,10 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
   // Roughness level per order, one curve per iteration, one panel per wheel.
   {
     Figure fig("roughness_levels", 1100, 800);
-    std::string script = "set multiplot layout 2,1\nset key outside right top\nset xlabel \"order\"\n"
-                         "set ylabel \"roughness level [dB re 1 µm]\"\nset xrange [0.5:" +
-                         std::to_string(max_order) + ".5]\nset xtics 2\n";
+    std::string script =
+        "set multiplot layout 2,1\nset key outside right top\nset xlabel \"order\"\n"
+        "set ylabel \"roughness level [dB re 1 µm]\"\nset xrange [0.5:" +
+        std::to_string(max_order) + ".5]\nset xtics 2\n";
     for (int w = 0; w < 2; ++w) {
       CsvTable t;
       t.add("order", orders);
@@ -192,10 +205,12 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
         t.add("iteration_" + std::to_string(history[k].iteration), col);
       }
       const std::string file = fig.addData(wheels[w], t);
-      script += std::string("set title \"OOR roughness level per order, ") + wheels[w] + " wheel\"\nplot ";
+      script += std::string("set title \"OOR roughness level per order, ") + wheels[w] +
+                " wheel\"\nplot ";
       for (std::size_t k = 0; k < history.size(); ++k) {
         if (k) script += ", ";
-        script += gnuplotQuote(file) + " using 1:" + std::to_string(k + 2) + " with linespoints pt 7 ps 0.5 title " +
+        script += gnuplotQuote(file) + " using 1:" + std::to_string(k + 2) +
+                  " with linespoints pt 7 ps 0.5 title " +
                   gnuplotQuote("iteration " + std::to_string(history[k].iteration));
       }
       script += "\n";
@@ -212,9 +227,11 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
       for (const IterationState* s : {&history.front(), &history.back()})
         for (double v : s->oor[w]) peak = std::max(peak, std::abs(v) * 1e6);
     const double offset = std::max(1.0, std::ceil(2.0 * peak / 10.0) * 10.0);  // a round radius
-    std::string script = "set multiplot layout 1,2\nset polar\nset angles degrees\nset size square\n"
-                         "unset border\nunset xtics\nunset ytics\nset grid polar 30\nset key bottom center\n"
-                         "set rrange [0:" + formatNumber(offset + 1.2 * peak) + "]\n";
+    std::string script =
+        "set multiplot layout 1,2\nset polar\nset angles degrees\nset size square\n"
+        "unset border\nunset xtics\nunset ytics\nset grid polar 30\nset key bottom center\n"
+        "set rrange [0:" +
+        formatNumber(offset + 1.2 * peak) + "]\n";
     for (int w = 0; w < 2; ++w) {
       CsvTable t;
       std::vector<double> a, r0, r1;
@@ -226,8 +243,9 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
       }
       t.add("angle_deg", a).add("initial_um_plus_offset", r0).add("final_um_plus_offset", r1);
       const std::string file = fig.addData(wheels[w], t);
-      script += std::string("set title \"") + wheels[w] + " wheel: radius deviation [µm] on a circle of " +
-                formatNumber(offset) + " µm\"\nplot " + gnuplotQuote(file) +
+      script += std::string("set title \"") + wheels[w] +
+                " wheel: radius deviation [µm] on a circle of " + formatNumber(offset) +
+                " µm\"\nplot " + gnuplotQuote(file) +
                 " using 1:2 with lines lw 1.5 title \"initial\", " + gnuplotQuote(file) +
                 " using 1:3 with lines lw 1.5 title " +
                 gnuplotQuote("after iteration " + std::to_string(history.back().iteration)) + "\n";
@@ -239,18 +257,21 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
   // Averaged wear fluctuation per iteration.
   if (history.size() > 1) {
     Figure fig("wear_per_iteration", 1100, 800);
-    std::string script = "set multiplot layout 2,1\nset key outside right top\nset xlabel \"wheel angle [deg]\"\n"
-                         "set ylabel \"wear fluctuation [m per passage]\"\nset xrange [0:360]\nset xtics 30\n";
+    std::string script =
+        "set multiplot layout 2,1\nset key outside right top\nset xlabel \"wheel angle [deg]\"\n"
+        "set ylabel \"wear fluctuation [m per passage]\"\nset xrange [0:360]\nset xtics 30\n";
     for (int w = 0; w < 2; ++w) {
       CsvTable t;
       std::vector<double> a;
-      for (std::size_t j = 0; j < M; ++j) a.push_back(360.0 * static_cast<double>(j) / static_cast<double>(M));
+      for (std::size_t j = 0; j < M; ++j)
+        a.push_back(360.0 * static_cast<double>(j) / static_cast<double>(M));
       t.add("angle_deg", a);
       for (std::size_t k = 1; k < history.size(); ++k)
         t.add("iteration_" + std::to_string(history[k].iteration), history[k].wear_filtered[w]);
       const std::string file = fig.addData(wheels[w], t);
-      script += std::string("set title \"Averaged instantaneous wear, mean removed and filtered, ") + wheels[w] +
-                " wheel\"\nplot ";
+      script +=
+          std::string("set title \"Averaged instantaneous wear, mean removed and filtered, ") +
+          wheels[w] + " wheel\"\nplot ";
       for (std::size_t k = 1; k < history.size(); ++k) {
         if (k > 1) script += ", ";
         script += gnuplotQuote(file) + " using 1:" + std::to_string(k + 1) + " with lines title " +
@@ -272,7 +293,8 @@ struct Segment {
   std::unique_ptr<model::WheelsetSystem> system;
   std::unique_ptr<WearEvaluator> wear[2];
   std::unique_ptr<analysis::AngleAccumulator> acc[2];
-  std::atomic<double> progress{0.0};  ///< revolutions done (settling included), read by the reporter
+  std::atomic<double> progress{
+      0.0};  ///< revolutions done (settling included), read by the reporter
 };
 
 }  // namespace
@@ -282,7 +304,8 @@ namespace {
 void run(RunContext& ctx) {
   const SimulationCase c = simulationCaseFrom(ctx.config);
   const Json& e = ctx.config["evolution"];
-  const int iterations = e["iterations"], revolutions = e["revolutions"], max_order = e["max_order"];
+  const int iterations = e["iterations"], revolutions = e["revolutions"],
+            max_order = e["max_order"];
   const std::size_t M = e["points_per_revolution"].get<std::size_t>();
   const double k = e["amplification"], settle = e["settling_revolutions"];
   const bool lanczos = e["lanczos"];
@@ -305,7 +328,8 @@ void run(RunContext& ctx) {
     }
     if (!history.empty()) first = history.back().iteration + 1;
     if (!ctx.progress.quiet() && !history.empty())
-      ctx.progress.note("evolution: resuming after iteration " + std::to_string(history.back().iteration));
+      ctx.progress.note("evolution: resuming after iteration " +
+                        std::to_string(history.back().iteration));
   }
   if (history.empty()) {
     // A fresh run: checkpoints of an earlier run in this folder must not be resumed later.
@@ -352,7 +376,8 @@ void run(RunContext& ctx) {
       g.inputs = excitations.sampleTrack(ss, c.rail_sample_step_m);
       SimulationCase cs = c;
       cs.run.track_start_m = seg_x0;
-      g.system = std::make_unique<model::WheelsetSystem>(cs.model, cs.run, ctx.plugins.createContact(c.contact),
+      g.system = std::make_unique<model::WheelsetSystem>(cs.model, cs.run,
+                                                         ctx.plugins.createContact(c.contact),
                                                          ctx.plugins.createContact(c.contact));
       g.system->setTrackInputs(g.inputs);
       for (int w = 0; w < 2; ++w) {
@@ -372,19 +397,22 @@ void run(RunContext& ctx) {
       sim.initialize(g.system->initialState(0.0, theta0));
       const double omega = g.system->nominalSpinRate();
       double t_target = (settle + g.revolutions) * 2 * kPi / omega;
-      for (int guard = 0; guard < 1000 && !(g.acc[0]->complete() && g.acc[1]->complete()); ++guard) {
+      for (int guard = 0; guard < 1000 && !(g.acc[0]->complete() && g.acc[1]->complete());
+           ++guard) {
         sim.advanceTo(t_target, [&](const model::StepRecord& r, const SimTK::State&) {
           const double theta = r.contact[0].wheel_angle_rad;
           for (int w = 0; w < 2; ++w) {
             if (theta < window_start - 0.1) continue;  // settling: no wear needed
-            g.acc[w]->add(theta, g.wear[w]->evaluate(r.contact[static_cast<std::size_t>(w)]).depth_m);
+            g.acc[w]->add(theta,
+                          g.wear[w]->evaluate(r.contact[static_cast<std::size_t>(w)]).depth_m);
           }
           g.progress = (theta - theta0) / (2 * kPi);
         });
         t_target += 0.05 * 2 * kPi / omega;  // the last samples past the window's end
       }
       if (!(g.acc[0]->complete() && g.acc[1]->complete()))
-        throw RunError("iteration " + std::to_string(i) + ": the wheel did not turn through its revolutions");
+        throw RunError("iteration " + std::to_string(i) +
+                       ": the wheel did not turn through its revolutions");
     };
     // Progress of all segments, reported from a thread of its own; joined on every way out.
     struct Reporter {
@@ -400,8 +428,9 @@ void run(RunContext& ctx) {
       while (reporter.running) {
         double p = 0;
         for (const Segment& g : segs) p += g.progress.load();
-        ctx.progress.update(done_before(i) + p, "iteration " + std::to_string(i) + "/" + std::to_string(iterations) +
-                                                    ", revolution " + formatNumber(std::floor(p * 10) / 10) + "/" +
+        ctx.progress.update(done_before(i) + p, "iteration " + std::to_string(i) + "/" +
+                                                    std::to_string(iterations) + ", revolution " +
+                                                    formatNumber(std::floor(p * 10) / 10) + "/" +
                                                     formatNumber(revs_per_iteration));
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
       }
@@ -411,18 +440,23 @@ void run(RunContext& ctx) {
     } catch (const model::ContactLossError& err) {
       reporter.stop();
       status["status"] = "failed";
-      status["contact_loss"] = {{"iteration", i}, {"time_s", err.time_s}, {"track_position_m", err.track_position_m},
+      status["contact_loss"] = {{"iteration", i},
+                                {"time_s", err.time_s},
+                                {"track_position_m", err.track_position_m},
                                 {"wheel", err.side == 0 ? "left" : "right"}};
       writeResults(ctx, history, max_order, status, true);
       // In the first iteration the OOR is the initial one: the excitation itself throws the
       // wheel off; later it is the OOR the amplification has grown.
       const std::string hint =
-          i == 1 ? "; the excitation lifts the wheel off the rail before any wear was applied. Reduce the "
+          i == 1 ? "; the excitation lifts the wheel off the rail before any wear was applied. "
+                   "Reduce the "
                    "excitation, or let the wheel fly with simulation.allow_flight = true"
                  : "; the OOR grew too large for the wheel to stay on the rail. Try a smaller "
-                   "evolution.amplification (now " + formatNumber(k) + ") with more iterations";
-      throw RunError(std::string(err.what()) + " in iteration " + std::to_string(i) + hint + ". Iterations 0.." +
-                     std::to_string(i - 1) + " are kept in " + ctx.results.root().string());
+                   "evolution.amplification (now " +
+                       formatNumber(k) + ") with more iterations";
+      throw RunError(std::string(err.what()) + " in iteration " + std::to_string(i) + hint +
+                     ". Iterations 0.." + std::to_string(i - 1) + " are kept in " +
+                     ctx.results.root().string());
     } catch (const RunError& err) {
       reporter.stop();
       status["status"] = "failed";
@@ -438,7 +472,8 @@ void run(RunContext& ctx) {
       analysis::AngleAccumulator total(M, 0.0, 0.0);
       for (const Segment& g : segs) total.merge(*g.acc[w]);  // fixed order: independent of --jobs
       next.wear_average[w] = total.average();
-      next.oor[w] = analysis::updateOor(prev.oor[w], next.wear_average[w], k, max_order, lanczos, &next.wear_filtered[w]);
+      next.oor[w] = analysis::updateOor(prev.oor[w], next.wear_average[w], k, max_order, lanczos,
+                                        &next.wear_filtered[w]);
     }
     next.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     ctx.results.writeJson(checkpointName(i), toJson(next));

@@ -15,7 +15,9 @@
 namespace polywear {
 namespace fs = std::filesystem;
 
-const char* defaultExperimentText() { return kDefaultExperimentJson; }
+const char* defaultExperimentText() {
+  return kDefaultExperimentJson;
+}
 
 namespace {
 
@@ -31,13 +33,17 @@ SchemaContext makeContext(const PluginHost& plugins, const fs::path& base) {
 }
 
 /** Every {plugin, params} section of a resolved configuration, with its path. **/
-void collectPluginSections(const Json& v, const std::string& path, const PluginHost& plugins, Json& out) {
+void collectPluginSections(const Json& v, const std::string& path, const PluginHost& plugins,
+                           Json& out) {
   if (v.is_object()) {
     if (v.contains("plugin") && v["plugin"].is_string() && v.contains("params") && v.size() == 2) {
       for (const PluginInfo& p : plugins.plugins())
         if (p.name == v["plugin"].get<std::string>())
-          out.push_back({{"path", path}, {"plugin", p.name}, {"kind", kindName(p.kind)},
-                         {"version", p.version}, {"file", p.file.string()}});
+          out.push_back({{"path", path},
+                         {"plugin", p.name},
+                         {"kind", kindName(p.kind)},
+                         {"version", p.version},
+                         {"file", p.file.string()}});
       return;
     }
     for (const auto& [k, sub] : v.items()) collectPluginSections(sub, path + "/" + k, plugins, out);
@@ -58,8 +64,8 @@ std::string timestamp(const char* format) {
 
 }  // namespace
 
-Experiment loadExperiment(const std::optional<fs::path>& file, const std::vector<std::string>& overrides,
-                          const PluginHost& plugins) {
+Experiment loadExperiment(const std::optional<fs::path>& file,
+                          const std::vector<std::string>& overrides, const PluginHost& plugins) {
   Experiment ex;
   Json config;
   fs::path base;
@@ -75,7 +81,8 @@ Experiment loadExperiment(const std::optional<fs::path>& file, const std::vector
     ex.stem = "default_evolution";
   }
   if (!config.is_object())
-    throw InputError("", {{file ? file->string() : "default", "an experiment file must hold a JSON object"}});
+    throw InputError(
+        "", {{file ? file->string() : "default", "an experiment file must hold a JSON object"}});
   for (const std::string& o : overrides) applyOverride(config, o);
   // Provenance of an earlier run (resolved.json given back as input) is recomputed.
   config.erase("provenance");
@@ -123,12 +130,13 @@ Experiment loadExperiment(const std::optional<fs::path>& file, const std::vector
     }
   }
   diag.throwIfAny(file ? "invalid experiment " + file->string() + ":" : "invalid experiment:");
-  config["provenance"] = {{"polywear_version", POLYWEAR_VERSION_STRING},
-                          {"plugin_abi_version", kAbiVersion},
-                          {"experiment_file", ex.source.empty() ? "(built-in default)" : ex.source.string()},
-                          {"overrides", overrides},
-                          {"plugins", used},
-                          {"resolved_at", timestamp("%Y-%m-%dT%H:%M:%S%z")}};
+  config["provenance"] = {
+      {"polywear_version", POLYWEAR_VERSION_STRING},
+      {"plugin_abi_version", kAbiVersion},
+      {"experiment_file", ex.source.empty() ? "(built-in default)" : ex.source.string()},
+      {"overrides", overrides},
+      {"plugins", used},
+      {"resolved_at", timestamp("%Y-%m-%dT%H:%M:%S%z")}};
   ex.config = std::move(config);
   return ex;
 }
@@ -140,13 +148,15 @@ fs::path runExperiment(const Experiment& ex, const PluginHost& plugins, const Ru
     out = *options.out_dir;
   } else {
     if (options.resume)
-      throw InputError("", {{"--resume", "needs --out DIR: the results folder of the run to continue"}});
+      throw InputError(
+          "", {{"--resume", "needs --out DIR: the results folder of the run to continue"}});
     out = fs::path("results") / (ex.stem + "_" + timestamp("%Y%m%d-%H%M%S"));
   }
   if (options.resume) {
     std::error_code ec;
     if (!fs::exists(out / "resolved.json", ec))
-      throw InputError("", {{out.string(), "--resume: no resolved.json here; nothing to continue"}});
+      throw InputError("",
+                       {{out.string(), "--resume: no resolved.json here; nothing to continue"}});
     // Resuming is only honest for the same experiment.
     Json before = readJsonFile(out / "resolved.json");
     Json now = ex.config;
@@ -158,8 +168,10 @@ fs::path runExperiment(const Experiment& ex, const PluginHost& plugins, const Ru
         where = d.value("path", "");
         break;
       }
-      throw InputError("", {{out.string(), "--resume: the experiment differs from the one this folder holds "
-                                           "(first difference at " + where + ")"}});
+      throw InputError("", {{out.string(),
+                             "--resume: the experiment differs from the one this folder holds "
+                             "(first difference at " +
+                                 where + ")"}});
     }
   }
   ResultsDir results(out);

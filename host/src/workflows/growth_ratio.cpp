@@ -52,8 +52,8 @@ Json schema() {
 void check(const Json& config, Diagnostics& diag) {
   const Json& g = config["growth_ratio"];
   if (g["ratio_min"].get<double>() >= g["ratio_max"].get<double>())
-    diag.add("/growth_ratio/ratio_min", "must be < ratio_max (" + g["ratio_max"].dump() + "), got " +
-                                            g["ratio_min"].dump());
+    diag.add("/growth_ratio/ratio_min",
+             "must be < ratio_max (" + g["ratio_max"].dump() + "), got " + g["ratio_min"].dump());
 }
 
 void run(RunContext& ctx) {
@@ -74,7 +74,9 @@ void run(RunContext& ctx) {
     }
   }
   CsvTable map;
-  map.add("wear_to_oor_ratio", map_ratio).add("phase_deg", map_phase).add("growth_ratio", map_growth);
+  map.add("wear_to_oor_ratio", map_ratio)
+      .add("phase_deg", map_phase)
+      .add("growth_ratio", map_growth);
   ctx.results.writeCsv("growth_ratio_map.csv", map);
 
   std::vector<double> phase, growth, change_ppm;
@@ -119,7 +121,8 @@ void run(RunContext& ctx) {
     }
     ctx.results.writeText("figures/growth_ratio_map_grid.dat", dat);
   }
-  fmap.setScript(R"gp(set title "Growth of one order after one update: (G − 1) / (B/A)  (→ −cos ϕ for small B/A)"
+  fmap.setScript(
+      R"gp(set title "Growth of one order after one update: (G − 1) / (B/A)  (→ −cos ϕ for small B/A)"
 set xlabel "log10(B/A), wear amplitude / OOR amplitude"
 set ylabel "phase of wear against OOR, ϕ [deg]"
 set ytics 45
@@ -150,16 +153,18 @@ plot ")gp" + file + R"gp(" using 1:3 with lines lw 2 lc rgb "black"
                   {"max_growth_ratio", max_growth},
                   {"max_growth_phase_deg", max_phase},
                   {"growing_phase_band_deg", band},
-                  {"files", {"growth_ratio_map.csv", "growth_ratio_curve.csv", "figures/growth_ratio_map.png",
-                             "figures/growth_ratio_curve.png"}}};
+                  {"files",
+                   {"growth_ratio_map.csv", "growth_ratio_curve.csv",
+                    "figures/growth_ratio_map.png", "figures/growth_ratio_curve.png"}}};
   ctx.results.writeJson("summary.json", summary);
 }
 
 }  // namespace
 
 ExperimentType growthRatioExperiment() {
-  return {"growth_ratio", "growth ratio of an order over wear/OOR amplitude ratio and phase (METHOD §4)",
-          &schema, &check, &run};
+  return {"growth_ratio",
+          "growth ratio of an order over wear/OOR amplitude ratio and phase (METHOD §4)", &schema,
+          &check, &run};
 }
 
 }  // namespace polywear

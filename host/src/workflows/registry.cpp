@@ -4,15 +4,9 @@ namespace polywear {
 
 const std::vector<ExperimentType>& experimentTypes() {
   static const std::vector<ExperimentType> types = {
-      evolutionExperiment(),
-      simulateExperiment(),
-      growthRatioExperiment(),
-      compareWearExperiment(),
-      excitationSampleExperiment(),
-      profileCheckExperiment(),
-      wearFrfExperiment(),
-      convergenceExperiment(),
-      linearityExperiment(),
+      evolutionExperiment(),    simulateExperiment(),         growthRatioExperiment(),
+      compareWearExperiment(),  excitationSampleExperiment(), profileCheckExperiment(),
+      wearFrfExperiment(),      convergenceExperiment(),      linearityExperiment(),
       contactPhaseExperiment(),
   };
   return types;

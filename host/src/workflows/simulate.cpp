@@ -26,7 +26,9 @@ Json schema() {
                                   "description": "material angle of the wheels at the contact at t = 0"}}})json")}});
 }
 
-void check(const Json& config, Diagnostics& diag) { checkSimulationSections(config, diag); }
+void check(const Json& config, Diagnostics& diag) {
+  checkSimulationSections(config, diag);
+}
 
 /** Time histories, one column per quantity. **/
 struct History {
@@ -92,43 +94,96 @@ Json stats(const std::vector<double>& v) {
   mean /= static_cast<double>(v.size());
   double var = 0;
   for (double x : v) var += (x - mean) * (x - mean);
-  return {{"mean", mean}, {"std", std::sqrt(var / static_cast<double>(v.size()))}, {"min", lo}, {"max", hi}};
+  return {{"mean", mean},
+          {"std", std::sqrt(var / static_cast<double>(v.size()))},
+          {"min", lo},
+          {"max", hi}};
 }
 
 void writeResults(RunContext& ctx, const History& h, const Json& extra) {
   const CsvTable table = h.table();
   ctx.results.writeCsv("time_histories.csv", table);
   Json summary = {{"type", "simulate"}, {"samples", table.rows()}};
-  for (const char* q : {"left_normal_force_N", "right_normal_force_N", "left_longitudinal_force_N",
-                        "right_longitudinal_force_N", "left_lateral_force_N", "right_lateral_force_N"})
+  for (const char* q :
+       {"left_normal_force_N", "right_normal_force_N", "left_longitudinal_force_N",
+        "right_longitudinal_force_N", "left_lateral_force_N", "right_lateral_force_N"})
     if (table.rows() > 0) summary["statistics"][q] = stats(table.column(q));
   for (const auto& [k, v] : extra.items()) summary[k] = v;
   ctx.results.writeJson("summary.json", summary);
   if (table.rows() < 2) return;
   renderLinePlots(ctx.results, "contact_forces", table,
-                  {{"normal", "Normal contact force", "time_s", "time [s]", "N [N]",
-                    {{"left_normal_force_N", "left"}, {"right_normal_force_N", "right"}}, ""},
-                   {"creep", "Creep forces", "time_s", "time [s]", "force [N]",
-                    {{"left_longitudinal_force_N", "left Fx"}, {"right_longitudinal_force_N", "right Fx"},
-                     {"left_lateral_force_N", "left Fy"}, {"right_lateral_force_N", "right Fy"}}, ""}});
-  renderLinePlots(ctx.results, "creepages", table,
-                  {{"long", "Longitudinal and lateral creepage", "time_s", "time [s]", "creepage [-]",
-                    {{"left_creepage_longitudinal", "left ξ"}, {"right_creepage_longitudinal", "right ξ"},
-                     {"left_creepage_lateral", "left η"}, {"right_creepage_lateral", "right η"}}, ""},
-                   {"spin", "Spin creepage", "time_s", "time [s]", "φ [1/m]",
-                    {{"left_creepage_spin_1_per_m", "left"}, {"right_creepage_spin_1_per_m", "right"}}, ""}});
+                  {{"normal",
+                    "Normal contact force",
+                    "time_s",
+                    "time [s]",
+                    "N [N]",
+                    {{"left_normal_force_N", "left"}, {"right_normal_force_N", "right"}},
+                    ""},
+                   {"creep",
+                    "Creep forces",
+                    "time_s",
+                    "time [s]",
+                    "force [N]",
+                    {{"left_longitudinal_force_N", "left Fx"},
+                     {"right_longitudinal_force_N", "right Fx"},
+                     {"left_lateral_force_N", "left Fy"},
+                     {"right_lateral_force_N", "right Fy"}},
+                    ""}});
+  renderLinePlots(
+      ctx.results, "creepages", table,
+      {{"long",
+        "Longitudinal and lateral creepage",
+        "time_s",
+        "time [s]",
+        "creepage [-]",
+        {{"left_creepage_longitudinal", "left ξ"},
+         {"right_creepage_longitudinal", "right ξ"},
+         {"left_creepage_lateral", "left η"},
+         {"right_creepage_lateral", "right η"}},
+        ""},
+       {"spin",
+        "Spin creepage",
+        "time_s",
+        "time [s]",
+        "φ [1/m]",
+        {{"left_creepage_spin_1_per_m", "left"}, {"right_creepage_spin_1_per_m", "right"}},
+        ""}});
   renderLinePlots(ctx.results, "contact_patch", table,
-                  {{"axes", "Contact semi-axes", "time_s", "time [s]", "semi-axis [m]",
-                    {{"left_semi_axis_a_m", "left a"}, {"left_semi_axis_b_m", "left b"},
-                     {"right_semi_axis_a_m", "right a"}, {"right_semi_axis_b_m", "right b"}}, ""}});
+                  {{"axes",
+                    "Contact semi-axes",
+                    "time_s",
+                    "time [s]",
+                    "semi-axis [m]",
+                    {{"left_semi_axis_a_m", "left a"},
+                     {"left_semi_axis_b_m", "left b"},
+                     {"right_semi_axis_a_m", "right a"},
+                     {"right_semi_axis_b_m", "right b"}},
+                    ""}});
   renderLinePlots(ctx.results, "body_motion", table,
-                  {{"vertical", "Vertical motion", "time_s", "time [s]", "displacement [m]",
-                    {{"wheelset_vertical_m", "wheelset"}, {"sleeper_vertical_m", "sleeper"}}, ""},
-                   {"lateral", "Wheelset lateral motion and roll", "time_s", "time [s]", "",
-                    {{"wheelset_lateral_m", "lateral [m]"}, {"wheelset_roll_rad", "roll [rad]"}}, ""},
-                   {"excitation", "Excitation at the contact", "time_s", "time [s]", "[µm]",
-                    {{"left_oor_um", "left OOR"}, {"right_oor_um", "right OOR"},
-                     {"left_rail_vertical_um", "left rail"}, {"right_rail_vertical_um", "right rail"}}, ""}});
+                  {{"vertical",
+                    "Vertical motion",
+                    "time_s",
+                    "time [s]",
+                    "displacement [m]",
+                    {{"wheelset_vertical_m", "wheelset"}, {"sleeper_vertical_m", "sleeper"}},
+                    ""},
+                   {"lateral",
+                    "Wheelset lateral motion and roll",
+                    "time_s",
+                    "time [s]",
+                    "",
+                    {{"wheelset_lateral_m", "lateral [m]"}, {"wheelset_roll_rad", "roll [rad]"}},
+                    ""},
+                   {"excitation",
+                    "Excitation at the contact",
+                    "time_s",
+                    "time [s]",
+                    "[µm]",
+                    {{"left_oor_um", "left OOR"},
+                     {"right_oor_um", "right OOR"},
+                     {"left_rail_vertical_um", "left rail"},
+                     {"right_rail_vertical_um", "right rail"}},
+                    ""}});
 }
 
 void run(RunContext& ctx) {
@@ -147,10 +202,12 @@ void run(RunContext& ctx) {
   system->setTrackInputs(excitations.sampleTrack(setup, c.rail_sample_step_m));
   const std::size_t oor_points = 4096;
   auto wheels = excitations.sampleWheels(oor_points);
-  for (std::uint32_t side = 0; side < 2; ++side) system->setWheelOor(side, model::PeriodicGrid(wheels[side]));
+  for (std::uint32_t side = 0; side < 2; ++side)
+    system->setWheelOor(side, model::PeriodicGrid(wheels[side]));
 
   model::Simulation simulation(*system, c.integrator);
-  simulation.initialize(system->initialState(0.0, sim["initial_wheel_angle_deg"].get<double>() * kPi / 180.0));
+  simulation.initialize(
+      system->initialState(0.0, sim["initial_wheel_angle_deg"].get<double>() * kPi / 180.0));
   History history;
   ctx.progress.start("simulate", t_end);
   Json extra = {{"duration_s", duration}, {"speed_m_s", V}, {"contact_loss", nullptr}};
@@ -160,7 +217,8 @@ void run(RunContext& ctx) {
       ctx.progress.update(r.time_s, "t = " + formatNumber(std::round(r.time_s * 1e4) / 1e4) + " s");
     });
   } catch (const model::ContactLossError& e) {
-    extra["contact_loss"] = {{"time_s", e.time_s}, {"track_position_m", e.track_position_m},
+    extra["contact_loss"] = {{"time_s", e.time_s},
+                             {"track_position_m", e.track_position_m},
                              {"wheel", e.side == 0 ? "left" : "right"}};
     writeResults(ctx, history, extra);
     throw;
@@ -168,7 +226,8 @@ void run(RunContext& ctx) {
     writeResults(ctx, history, extra);
     throw;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   extra["steps"] = simulation.stepsTaken();
   extra["force_evaluations"] = system->forceEvaluations();
   extra["wall_time_s"] = wall;
@@ -180,7 +239,8 @@ void run(RunContext& ctx) {
 }  // namespace
 
 ExperimentType simulateExperiment() {
-  return {"simulate", "one run at a speed over the excitations: time histories of contact and body responses",
+  return {"simulate",
+          "one run at a speed over the excitations: time histories of contact and body responses",
           &schema, &check, &run};
 }
 

@@ -12,12 +12,16 @@ Json simulationProperties() {
   Json model = model::vehicleModelSchema();
   model["x-file-or-object"] = true;
   model["default"] = "vehicles/reference_wheelset.json";
-  model["description"] = "vehicle/track model: a file name (relative to the experiment or to models/) or the object";
+  model["description"] =
+      "vehicle/track model: a file name (relative to the experiment or to models/) or the object";
   Json props = {
       {"model", model},
-      {"speed_kmh", Json::parse(R"json({"type": "number", "exclusiveMinimum": 0, "maximum": 500, "default": 70,
+      {"speed_kmh",
+       Json::parse(R"json({"type": "number", "exclusiveMinimum": 0, "maximum": 500, "default": 70,
                                     "unit": "km/h", "description": "running speed"})json")},
-      {"contact", Json::parse(R"json({"type": "object", "x-plugin": "contact", "default": {"plugin": "hertz_fastsim"},
+      {"contact",
+       Json::parse(
+           R"json({"type": "object", "x-plugin": "contact", "default": {"plugin": "hertz_fastsim"},
                                   "description": "contact model {plugin, params}"})json")},
       {"excitations", Json::parse(R"json({"type": "array", "default": [],
                                       "items": {"type": "object", "x-plugin": "excitation"},
@@ -64,7 +68,9 @@ void checkSimulationSections(const Json& config, Diagnostics& diag) {
     diag.add("/traction/torque_Nm", "mode 'torque' needs a non-zero torque_Nm");
 }
 
-double SimulationCase::circumference_m() const { return 2.0 * kPi * model.geometry->centredRollingRadius(); }
+double SimulationCase::circumference_m() const {
+  return 2.0 * kPi * model.geometry->centredRollingRadius();
+}
 
 SimulationCase simulationCaseFrom(const Json& config) {
   SimulationCase c;
@@ -88,13 +94,14 @@ SimulationCase simulationCaseFrom(const Json& config) {
   return c;
 }
 
-std::unique_ptr<model::WheelsetSystem> makeWheelsetSystem(const SimulationCase& c, const PluginHost& host) {
+std::unique_ptr<model::WheelsetSystem> makeWheelsetSystem(const SimulationCase& c,
+                                                          const PluginHost& host) {
   return std::make_unique<model::WheelsetSystem>(c.model, c.run, host.createContact(c.contact),
                                                  host.createContact(c.contact));
 }
 
-ExcitationSetup excitationSetup(const SimulationCase& c, std::uint32_t iteration, std::uint32_t segment, double x0,
-                                double x1) {
+ExcitationSetup excitationSetup(const SimulationCase& c, std::uint32_t iteration,
+                                std::uint32_t segment, double x0, double x1) {
   ExcitationSetup s;
   s.seed = c.seed;
   s.iteration = iteration;

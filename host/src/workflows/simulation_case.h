@@ -39,10 +39,11 @@ struct SimulationCase {
 SimulationCase simulationCaseFrom(const Json& config);
 
 /** A system with one contact object per wheel made from the case's contact section. **/
-std::unique_ptr<model::WheelsetSystem> makeWheelsetSystem(const SimulationCase& c, const PluginHost& host);
+std::unique_ptr<model::WheelsetSystem> makeWheelsetSystem(const SimulationCase& c,
+                                                          const PluginHost& host);
 
 /** The setup handed to the excitations for one realisation covering [x0, x1]. **/
-ExcitationSetup excitationSetup(const SimulationCase& c, std::uint32_t iteration, std::uint32_t segment, double x0_m,
-                                double x1_m);
+ExcitationSetup excitationSetup(const SimulationCase& c, std::uint32_t iteration,
+                                std::uint32_t segment, double x0_m, double x1_m);
 
 }  // namespace polywear

@@ -25,7 +25,8 @@ ContactState contactStateOf(const ContactInput& in, const ContactOutput& out) {
   return c;
 }
 
-WearEvaluator::WearEvaluator(const PluginHost& host, const Json& wear_section, const Json& contact_section)
+WearEvaluator::WearEvaluator(const PluginHost& host, const Json& wear_section,
+                             const Json& contact_section)
     : wear_(host.createWear(wear_section)) {
   if (wear_->wantsPatch()) {
     contact_ = host.createContact(contact_section);
@@ -51,12 +52,14 @@ WearOutput WearEvaluator::evaluate(const model::ContactRecord& rec) {
   {
     const watchdog::Scope watch(wear_.info(), "evaluate", NAN, rec.track_position_m);
     if (!wear_->evaluate(in, out))
-      throw PluginError(wear_.info(), "evaluate at track position " + formatNumber(rec.track_position_m) + " m",
+      throw PluginError(wear_.info(),
+                        "evaluate at track position " + formatNumber(rec.track_position_m) + " m",
                         wear_->lastError());
   }
   if (!std::isfinite(out.depth_m))
     throw PluginError(wear_.info(), "evaluate",
-                      "returned a non-finite wear depth at track position " + formatNumber(rec.track_position_m) + " m");
+                      "returned a non-finite wear depth at track position " +
+                          formatNumber(rec.track_position_m) + " m");
   return out;
 }
 

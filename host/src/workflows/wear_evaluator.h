@@ -16,13 +16,13 @@ ContactState contactStateOf(const ContactInput& in, const ContactOutput& out);
 model has them, a contact object of its own to solve the patch again at recorded
 steps (the force elements never fill patch buffers). Not shared between threads. **/
 class WearEvaluator {
-public:
+ public:
   WearEvaluator(const PluginHost& host, const Json& wear_section, const Json& contact_section);
   /** Wear of the strip passing the patch now; zero when the wheel is off the rail. **/
   WearOutput evaluate(const model::ContactRecord& rec);
   const PluginInfo& info() const { return wear_.info(); }
 
-private:
+ private:
   WearHandle wear_;
   ContactHandle contact_;
   std::vector<PatchElement> elements_;

@@ -64,7 +64,8 @@ class RailHarmonic : public sdk::ExcitationBase {
   void prepare(const ExcitationSetup& setup) {
     if (waves_per_circumference_ > 0.0) {
       if (!(setup.nominal_wheel_radius_m > 0.0))
-        throw std::invalid_argument("waves_per_circumference needs the wheel radius, which the run did not give");
+        throw std::invalid_argument(
+            "waves_per_circumference needs the wheel radius, which the run did not give");
       wavelength_m_ = 2.0 * kPi * setup.nominal_wheel_radius_m / waves_per_circumference_;
     }
   }

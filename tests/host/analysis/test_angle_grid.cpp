@@ -15,7 +15,9 @@ that fluctuates) comes out of the angle mapping, averaging and filter as the kno
 series: orders ≤ max_order kept, higher orders and the mean removed. **/
 TEST(AngleGrid, KnownHarmonicsSurviveMappingAveragingAndFiltering) {
   auto kept = [](double t) { return 2e-12 * std::sin(5 * t + 0.3) + 0.5e-12 * std::cos(37 * t); };
-  auto removed = [](double t) { return 1e-12 * std::sin(53 * t) + 0.4e-12 * std::sin(90 * t + 1.0); };
+  auto removed = [](double t) {
+    return 1e-12 * std::sin(53 * t) + 0.4e-12 * std::sin(90 * t + 1.0);
+  };
   const double mean = 7e-12;
   const std::size_t M = 4096;
   const double start = 1.234;  // any angle: the window does not start at 0

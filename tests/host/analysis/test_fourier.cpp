@@ -11,18 +11,22 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::vector<double> sampled(std::size_t M, const std::function<double(double)>& f) {
   std::vector<double> x(M);
-  for (std::size_t j = 0; j < M; ++j) x[j] = f(2 * kPi * static_cast<double>(j) / static_cast<double>(M));
+  for (std::size_t j = 0; j < M; ++j)
+    x[j] = f(2 * kPi * static_cast<double>(j) / static_cast<double>(M));
   return x;
 }
 
 TEST(Fourier, OrderSpectrumReadsAmplitudeAndPhaseOfSines) {
-  const auto x = sampled(4096, [](double t) { return 3.0 + 2.0 * std::sin(5 * t + 0.7) + 0.5 * std::sin(13 * t - 2.0); });
+  const auto x = sampled(4096, [](double t) {
+    return 3.0 + 2.0 * std::sin(5 * t + 0.7) + 0.5 * std::sin(13 * t - 2.0);
+  });
   const OrderSpectrum s = calcOrderSpectrum(x, 40);
   EXPECT_NEAR(s.amplitude[5], 2.0, 1e-12);
   EXPECT_NEAR(s.phase_rad[5], 0.7, 1e-12);
   EXPECT_NEAR(s.amplitude[13], 0.5, 1e-12);
   EXPECT_NEAR(s.phase_rad[13], -2.0, 1e-12);
-  for (int n : {1, 2, 4, 6, 12, 14, 40}) EXPECT_LT(s.amplitude[static_cast<std::size_t>(n)], 1e-12) << n;
+  for (int n : {1, 2, 4, 6, 12, 14, 40})
+    EXPECT_LT(s.amplitude[static_cast<std::size_t>(n)], 1e-12) << n;
 }
 
 TEST(Fourier, TruncatedSeriesKeepsLowOrdersRemovesHighOrdersAndTheMean) {
@@ -68,8 +72,8 @@ TEST(Fourier, UpdateFollowsThePhaseRule) {
     EXPECT_NEAR(s.phase_rad[n], phase, 1e-9) << phi_deg;
     const bool grows = s.amplitude[n] > A;
     if (std::abs(std::cos(phi)) > 1e-9 + B / (2 * A)) {
-      EXPECT_EQ(grows, std::cos(phi) < 0) << "anti-phase wear grows the order, in-phase wear shrinks it; phi "
-                                          << phi_deg;
+      EXPECT_EQ(grows, std::cos(phi) < 0)
+          << "anti-phase wear grows the order, in-phase wear shrinks it; phi " << phi_deg;
     }
   }
 }

@@ -53,7 +53,8 @@ TEST(Schema, WrongTypeOutOfRangeAndMissingAreAllCollected) {
   ASSERT_EQ(d.size(), 5u);
   EXPECT_EQ(d.items()[0].str(), "/poisson_ratio: got 0.5, allowed range [0, 0.5)");
   EXPECT_EQ(d.items()[1].str(), "/iterations: expected integer, got string \"ten\"");
-  EXPECT_EQ(d.items()[2].str(), "/mode: got \"adaptiv\", allowed: fixed, adaptive; did you mean 'adaptive'?");
+  EXPECT_EQ(d.items()[2].str(),
+            "/mode: got \"adaptiv\", allowed: fixed, adaptive; did you mean 'adaptive'?");
   EXPECT_EQ(d.items()[3].str(), "/list/1: got -2, allowed range [0, inf)");
   EXPECT_EQ(d.items()[4].str(), "/: missing required key 'mass_kg' (number in kg: wheelset mass)");
 }

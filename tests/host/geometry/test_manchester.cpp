@@ -50,7 +50,8 @@ BenchmarkResult solveCentredLeftWheel(const Json& section, const char* label) {
   curv.wheel_transverse_1_per_m = table.wheel_transverse_curvature_1_per_m;
   curv.rail_transverse_1_per_m = table.rail_transverse_curvature_1_per_m;
   const double E = 2.0 * 82e9 * 1.28;
-  r.max_pressure_Pa = mechanics::calcHertzFromForce(curv, r.normal_force_N, E, 0.28).max_pressure_Pa;
+  r.max_pressure_Pa =
+      mechanics::calcHertzFromForce(curv, r.normal_force_N, E, 0.28).max_pressure_Pa;
   r.kp_max_pressure_Pa = sol.max_pressure_Pa;
   std::cout << "[manchester " << label << "] rigid point " << 1e3 * e.rigid.contact.y_rail_m
             << " mm; approach " << 1e6 * sol.approach_m << " um, virtual penetration "
@@ -70,8 +71,8 @@ BenchmarkResult solveCentredLeftWheel(const Json& section, const char* label) {
             << e.contact.wheel_transverse_curvature_1_per_m << " rail "
             << e.contact.rail_transverse_curvature_1_per_m << " 1/m; N " << r.normal_force_N
             << " N, Hertz p_max on the table's curvatures " << 1e-6 * r.max_pressure_Pa
-            << " MPa; KP solution: N " << sol.normal_force_N << " N, p_max " << 1e-6 * r.kp_max_pressure_Pa
-            << " MPa\n";
+            << " MPa; KP solution: N " << sol.normal_force_N << " N, p_max "
+            << 1e-6 * r.kp_max_pressure_Pa << " MPa\n";
   return r;
 }
 

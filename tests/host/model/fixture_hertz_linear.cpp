@@ -9,14 +9,18 @@
 namespace {
 
 class FixtureHertzLinear {
-public:
-  explicit FixtureHertzLinear(const nlohmann::json& p) : c11_(p.value("c11", 4.2)), c22_(p.value("c22", 3.7)), c23_(p.value("c23", 1.5)) {}
-  void solve(const polywear::ContactInput& in, polywear::ContactOutput& out, polywear::PatchBuffer*) {
+ public:
+  explicit FixtureHertzLinear(const nlohmann::json& p)
+      : c11_(p.value("c11", 4.2)), c22_(p.value("c22", 3.7)), c23_(p.value("c23", 1.5)) {}
+  void solve(const polywear::ContactInput& in, polywear::ContactOutput& out,
+             polywear::PatchBuffer*) {
     namespace m = polywear::mechanics;
     const double E = m::youngsModulus(in.material);
-    const m::HertzContact h = in.normal_input == polywear::NormalInput::Force
-                                  ? m::calcHertzFromForce(in.curvatures, in.normal_force_N, E, in.material.poisson_ratio)
-                                  : m::calcHertzFromPenetration(in.curvatures, in.penetration_m, E, in.material.poisson_ratio);
+    const m::HertzContact h =
+        in.normal_input == polywear::NormalInput::Force
+            ? m::calcHertzFromForce(in.curvatures, in.normal_force_N, E, in.material.poisson_ratio)
+            : m::calcHertzFromPenetration(in.curvatures, in.penetration_m, E,
+                                          in.material.poisson_ratio);
     out = polywear::ContactOutput{};
     out.normal_force_N = h.normal_force_N;
     out.penetration_m = h.penetration_m;
@@ -25,7 +29,8 @@ public:
     out.max_pressure_Pa = h.max_pressure_Pa;
     const double G = in.material.shear_modulus_Pa, ab = h.a_m * h.b_m;
     out.force_longitudinal_N = -G * ab * c11_ * in.creepage.longitudinal;
-    out.force_lateral_N = -G * ab * c22_ * in.creepage.lateral - G * std::pow(ab, 1.5) * c23_ * in.creepage.spin_1_per_m;
+    out.force_lateral_N = -G * ab * c22_ * in.creepage.lateral -
+                          G * std::pow(ab, 1.5) * c23_ * in.creepage.spin_1_per_m;
     out.spin_moment_Nm = G * std::pow(ab, 1.5) * c23_ * in.creepage.lateral;
     out.c11 = c11_;
     out.c22 = c22_;
@@ -33,13 +38,14 @@ public:
   }
   std::size_t patchCapacity() const { return 0; }
 
-private:
+ private:
   double c11_, c22_, c23_;
 };
 
 }  // namespace
 
-POLYWEAR_CONTACT_PLUGIN(FixtureHertzLinear, "fixture_hertz_linear", "1.0.0",
-                        "test double: Hertz normal, linear creep with constant coefficients",
-                        R"({"type": "object", "properties": {"c11": {"type": "number", "default": 4.2},
+POLYWEAR_CONTACT_PLUGIN(
+    FixtureHertzLinear, "fixture_hertz_linear", "1.0.0",
+    "test double: Hertz normal, linear creep with constant coefficients",
+    R"({"type": "object", "properties": {"c11": {"type": "number", "default": 4.2},
                             "c22": {"type": "number", "default": 3.7}, "c23": {"type": "number", "default": 1.5}}})")

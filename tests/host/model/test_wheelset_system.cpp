@@ -50,7 +50,9 @@ struct Fixture {
 
 PeriodicGrid harmonicOor(int order, double amplitude_m, std::size_t n = 4096) {
   std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i) v[i] = amplitude_m * std::sin(order * 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n));
+  for (std::size_t i = 0; i < n; ++i)
+    v[i] =
+        amplitude_m * std::sin(order * 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n));
   return PeriodicGrid(v);
 }
 
@@ -89,10 +91,12 @@ TEST(WheelsetSystem, StaticWheelLoadIsPreloadPlusHalfTheWheelsetWeight) {
   EXPECT_DOUBLE_EQ(sys->staticWheelLoad(), Q);
   for (int side = 0; side < 2; ++side) {
     ASSERT_TRUE(rec.contact[side].in_contact);
-    EXPECT_NEAR(rec.contact[side].force_G[2], Q, 1e-3 * Q) << "vertical contact force, side " << side;
+    EXPECT_NEAR(rec.contact[side].force_G[2], Q, 1e-3 * Q)
+        << "vertical contact force, side " << side;
   }
   // Equilibrium: no generalized acceleration to speak of (m/s², rad/s²).
-  for (int i = 0; i < s.getNU(); ++i) EXPECT_LT(std::abs(s.getUDot()[i]), 1e-6) << "udot[" << i << "]";
+  for (int i = 0; i < s.getNU(); ++i)
+    EXPECT_LT(std::abs(s.getUDot()[i]), 1e-6) << "udot[" << i << "]";
 }
 
 TEST(WheelsetSystem, WithoutExcitationTheContactForcesStayConstant) {
@@ -161,8 +165,8 @@ TEST(WheelsetSystem, NoiseFloorIsFarBelowTheFluctuationOfA1umOor) {
   });
   const double f10 = 10.0 * V / (2 * kPi * 0.625);
   const double fluctuation = amplitudeAt(t, n, f10) / std::sqrt(2.0);  // RMS of the harmonic
-  std::printf("noise floor %.3g N, 1 um order-10 fluctuation %.4g N (RMS) at %.2f Hz, ratio %.3g\n", noise,
-              fluctuation, f10, fluctuation / std::max(noise, 1e-300));
+  std::printf("noise floor %.3g N, 1 um order-10 fluctuation %.4g N (RMS) at %.2f Hz, ratio %.3g\n",
+              noise, fluctuation, f10, fluctuation / std::max(noise, 1e-300));
   EXPECT_GT(fluctuation, 1000.0 * noise);
 }
 
@@ -171,12 +175,14 @@ wheels, linearised Hertz k = 3N/(2δ)) and sleeper on ballast: the P2-like reson
 double expectedP2Frequency(const WheelsetSystem& sys, const SimTK::State& s) {
   StepRecord rec;
   sys.calcStepRecord(s, rec);
-  const double N = rec.contact[0].output.normal_force_N, delta = rec.contact[0].output.penetration_m;
+  const double N = rec.contact[0].output.normal_force_N,
+               delta = rec.contact[0].output.penetration_m;
   const double cg = std::cos(rec.contact[0].geometry.contact_angle_rad);
   const double kc = 2.0 * 1.5 * N / delta * cg * cg;  // vertical stiffness of both contacts
   const double kp = 2.0 * 2.9e6, kb = 5.4e8, mw = 3562, ms = 308;
   // det([kp+kc − mw ω², −kc; −kc, kc+kb − ms ω²]) = 0, lower root.
-  const double a = mw * ms, b = -(mw * (kc + kb) + ms * (kp + kc)), c = (kp + kc) * (kc + kb) - kc * kc;
+  const double a = mw * ms, b = -(mw * (kc + kb) + ms * (kp + kc)),
+               c = (kp + kc) * (kc + kb) - kc * kc;
   const double w2 = (-b - std::sqrt(b * b - 4 * a * c)) / (2 * a);
   return std::sqrt(w2) / (2 * kPi);
 }
@@ -214,9 +220,10 @@ TEST(WheelsetSystem, SweptOorShowsTheWheelsetSleeperResonance) {
   // Parabolic interpolation of the peak between the sweep points.
   const double y0 = amp[k - 1], y1 = amp[k], y2 = amp[k + 1];
   const double peak = freq[k] + 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2);
-  std::printf("P2: simulated peak %.2f Hz; two-mass estimate with contact stiffness %.2f Hz; "
-              "rigid contact sqrt(kb/(mw+ms))/2pi %.2f Hz\n",
-              peak, f_expected, f_simple);
+  std::printf(
+      "P2: simulated peak %.2f Hz; two-mass estimate with contact stiffness %.2f Hz; "
+      "rigid contact sqrt(kb/(mw+ms))/2pi %.2f Hz\n",
+      peak, f_expected, f_simple);
   // The damped peak of the sleeper displacement sits a little below the undamped mode
   // (ballast damping ratio ≈ 0.05): 5 % covers that and the sweep resolution.
   EXPECT_NEAR(peak, f_expected, 0.05 * f_expected);
@@ -238,7 +245,8 @@ TEST(WheelsetSystem, LiftOffIsAContactLossErrorWithTimeAndPosition) {
     EXPECT_EQ(e.side, 0u);
     EXPECT_GT(e.time_s, 0.0);
     EXPECT_NEAR(e.track_position_m, e.time_s * 70.0 / 3.6, 0.01);
-    EXPECT_NE(std::string(e.what()).find("left wheel lost contact at t = "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("left wheel lost contact at t = "), std::string::npos)
+        << e.what();
     EXPECT_GT(steps, 0);  // what came before was reported
   }
 }

@@ -208,15 +208,16 @@ TEST_F(ContactCommand, SemiAxesMustBePositive) {
 TEST_F(ContactCommand, ExactlyOneOfForceAndPenetration) {
   Json both = referenceCase("hertz_fastsim");
   both["penetration_m"] = 1e-4;
-  expectRefused(
-      both,
-      "/penetration_m: give exactly one of normal_force_N, penetration_m, vertical_load_N, got normal_force_N "
-      "and penetration_m");
+  expectRefused(both,
+                "/penetration_m: give exactly one of normal_force_N, penetration_m, "
+                "vertical_load_N, got normal_force_N "
+                "and penetration_m");
   Json neither = referenceCase("hertz_fastsim");
   neither.erase("normal_force_N");
   expectRefused(
       neither,
-      "/: missing normal_force_N or penetration_m or vertical_load_N: give exactly one (normal_force_N in range "
+      "/: missing normal_force_N or penetration_m or vertical_load_N: give exactly one "
+      "(normal_force_N in range "
       "(0, inf) N; or penetration_m in range (0, inf) m; or vertical_load_N in range (0, inf) N)");
 }
 

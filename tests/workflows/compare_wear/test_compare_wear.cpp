@@ -9,8 +9,9 @@ namespace fs = std::filesystem;
 
 TEST(CompareWear, TheExampleWritesCsvSummaryAndFigure) {
   test::TempDir dir("compare_wear");
-  auto r = test::runPolywear({"run", (test::modelsDir() / "experiments" / "compare_wear_reference_70kmh.json").string(),
-                              "--out", (dir / "out").string(), "--quiet"});
+  auto r = test::runPolywear(
+      {"run", (test::modelsDir() / "experiments" / "compare_wear_reference_70kmh.json").string(),
+       "--out", (dir / "out").string(), "--quiet"});
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const Json s = readJsonFile(dir / "out" / "summary.json");
   EXPECT_EQ(s["type"], "compare_wear");
@@ -30,8 +31,8 @@ TEST(CompareWear, TheExampleWritesCsvSummaryAndFigure) {
   EXPECT_GT(s["min_correlation"].get<double>(), 0.5) << c.dump();
   const std::string csv = test::readFile(dir / "out" / "wear_compare.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
-  for (const char* col : {"angle_deg", "left_kth_wear_depth_m", "left_usfd_fluctuation_m", "right_brr_normalised",
-                          "right_zobory_wear_depth_m"})
+  for (const char* col : {"angle_deg", "left_kth_wear_depth_m", "left_usfd_fluctuation_m",
+                          "right_brr_normalised", "right_zobory_wear_depth_m"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
   EXPECT_TRUE(fs::exists(dir / "out" / "figures" / "wear_compare.png"));
   EXPECT_TRUE(fs::exists(dir / "out" / "figures" / "wear_compare.gp"));

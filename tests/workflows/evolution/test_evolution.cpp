@@ -57,7 +57,8 @@ TEST(Evolution, DefaultRunWritesTheSummaryKeysAndFigures) {
     const std::string stem = std::string(fig).substr(0, std::string(fig).size() - 4);
     EXPECT_TRUE(fs::exists(dir / "out" / "figures" / (stem + ".gp"))) << stem;
   }
-  for (const char* csv : {"oor_vs_angle.csv", "oor_orders.csv", "wear_vs_angle.csv", "resolved.json"})
+  for (const char* csv :
+       {"oor_vs_angle.csv", "oor_orders.csv", "wear_vs_angle.csv", "resolved.json"})
     EXPECT_TRUE(fs::exists(dir / "out" / csv)) << csv;
   // The level in dB is 20 log10 of the amplitude in µm.
   const double a = s["left"]["amplitude_um"][0][0], l = s["left"]["level_dB"][0][0];
@@ -68,7 +69,8 @@ TEST(Evolution, KillAndResumeEndsBitForBitLikeAnUninterruptedRun) {
   test::TempDir dir("evo_resume");
   test::writeFile(dir / "small.json", kSmall);
   const std::string exp = (dir / "small.json").string();
-  const std::map<std::string, std::string> env = {{"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
+  const std::map<std::string, std::string> env = {
+      {"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
   auto full = test::runPolywear({"run", exp, "--out", (dir / "full").string(), "--quiet"}, env);
   ASSERT_EQ(full.exit_status, 0) << full.err;
 
@@ -81,8 +83,8 @@ TEST(Evolution, KillAndResumeEndsBitForBitLikeAnUninterruptedRun) {
     const int devnull = ::open("/dev/null", O_WRONLY);
     ::dup2(devnull, 1);
     ::dup2(devnull, 2);
-    ::execl(POLYWEAR_EXECUTABLE, POLYWEAR_EXECUTABLE, "run", exp.c_str(), "--out", out.c_str(), "--quiet",
-            static_cast<char*>(nullptr));
+    ::execl(POLYWEAR_EXECUTABLE, POLYWEAR_EXECUTABLE, "run", exp.c_str(), "--out", out.c_str(),
+            "--quiet", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   const fs::path marker = out / "checkpoint" / "iteration_00001.json";
@@ -106,12 +108,15 @@ TEST(Evolution, KillAndResumeEndsBitForBitLikeAnUninterruptedRun) {
 TEST(Evolution, ResultsDoNotDependOnJobs) {
   test::TempDir dir("evo_jobs");
   test::writeFile(dir / "small.json", kSmall);
-  const std::map<std::string, std::string> env = {{"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
+  const std::map<std::string, std::string> env = {
+      {"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
   const std::string exp = (dir / "small.json").string();
-  auto one = test::runPolywear({"run", exp, "--out", (dir / "j1").string(), "--quiet", "--jobs", "1",
-                                "--set", "evolution.iterations=2"}, env);
-  auto two = test::runPolywear({"run", exp, "--out", (dir / "j2").string(), "--quiet", "--jobs", "2",
-                                "--set", "evolution.iterations=2"}, env);
+  auto one = test::runPolywear({"run", exp, "--out", (dir / "j1").string(), "--quiet", "--jobs",
+                                "1", "--set", "evolution.iterations=2"},
+                               env);
+  auto two = test::runPolywear({"run", exp, "--out", (dir / "j2").string(), "--quiet", "--jobs",
+                                "2", "--set", "evolution.iterations=2"},
+                               env);
   ASSERT_EQ(one.exit_status, 0) << one.err;
   ASSERT_EQ(two.exit_status, 0) << two.err;
   expectSameResults(dir / "j1", dir / "j2");
@@ -120,31 +125,40 @@ TEST(Evolution, ResultsDoNotDependOnJobs) {
 TEST(Evolution, ResumeRefusesADifferentExperiment) {
   test::TempDir dir("evo_resume_diff");
   test::writeFile(dir / "small.json", kSmall);
-  const std::map<std::string, std::string> env = {{"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
+  const std::map<std::string, std::string> env = {
+      {"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
   const std::string exp = (dir / "small.json").string();
-  auto first = test::runPolywear({"run", exp, "--out", (dir / "o").string(), "--quiet", "--set",
-                                  "evolution.iterations=1"}, env);
+  auto first = test::runPolywear(
+      {"run", exp, "--out", (dir / "o").string(), "--quiet", "--set", "evolution.iterations=1"},
+      env);
   ASSERT_EQ(first.exit_status, 0) << first.err;
-  auto other = test::runPolywear({"run", exp, "--out", (dir / "o").string(), "--resume", "--quiet", "--set",
-                                  "evolution.amplification=2e6", "--set", "evolution.iterations=1"}, env);
+  auto other =
+      test::runPolywear({"run", exp, "--out", (dir / "o").string(), "--resume", "--quiet", "--set",
+                         "evolution.amplification=2e6", "--set", "evolution.iterations=1"},
+                        env);
   EXPECT_EQ(other.exit_status, 2);
-  EXPECT_NE(other.err.find("--resume: the experiment differs from the one this folder holds (first difference at "
-                           "/evolution/amplification)"),
-            std::string::npos)
+  EXPECT_NE(
+      other.err.find(
+          "--resume: the experiment differs from the one this folder holds (first difference at "
+          "/evolution/amplification)"),
+      std::string::npos)
       << other.err;
 }
 
 TEST(Evolution, ContactLossStopsWithExitThreeAndKeepsFinishedIterations) {
   test::TempDir dir("evo_loss");
   test::writeFile(dir / "small.json", kSmall);
-  const std::map<std::string, std::string> env = {{"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
+  const std::map<std::string, std::string> env = {
+      {"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
   // An amplification this large turns the first update into a millimetre-scale polygon.
-  auto r = test::runPolywear({"run", (dir / "small.json").string(), "--out", (dir / "o").string(), "--quiet",
-                              "--set", "evolution.amplification=3e9", "--set", "evolution.segments=1"},
-                             env);
+  auto r = test::runPolywear(
+      {"run", (dir / "small.json").string(), "--out", (dir / "o").string(), "--quiet", "--set",
+       "evolution.amplification=3e9", "--set", "evolution.segments=1"},
+      env);
   EXPECT_EQ(r.exit_status, 3) << r.err;
   EXPECT_NE(r.err.find("wheel lost contact at t = "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("Try a smaller evolution.amplification (now 3e+09)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Try a smaller evolution.amplification (now 3e+09)"), std::string::npos)
+      << r.err;
   const Json s = readJsonFile(dir / "o" / "summary.json");
   EXPECT_EQ(s["status"], "failed");
   ASSERT_TRUE(s["contact_loss"].is_object());

@@ -17,7 +17,8 @@ TEST(ExperimentFiles, EachRunsAndWritesItsSummary) {
   ASSERT_FALSE(files.empty());
   for (const fs::path& f : files) {
     test::TempDir dir("expfile");
-    auto r = test::runPolywear({"run", f.string(), "--out", (dir / "out").string(), "--quiet", "--jobs", "2"});
+    auto r = test::runPolywear(
+        {"run", f.string(), "--out", (dir / "out").string(), "--quiet", "--jobs", "2"});
     EXPECT_EQ(r.exit_status, 0) << f << "\n" << r.err;
     if (r.exit_status != 0) continue;
     const Json s = readJsonFile(dir / "out" / "summary.json");
