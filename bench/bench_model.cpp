@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     auto sys = makeWheelsetSystem(c, host);
     std::vector<double> oor(4096);
     for (std::size_t j = 0; j < oor.size(); ++j)
-      oor[j] = 10e-6 * std::sin(10 * 2 * M_PI * j / 4096.0);
+      oor[j] = 10e-6 * std::sin(10 * 2 * M_PI * static_cast<double>(j) / 4096.0);
     sys->setWheelOor(0, model::PeriodicGrid(oor));
     sys->setWheelOor(1, model::PeriodicGrid(oor));
     model::Simulation sim(*sys, c.integrator);
@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
     std::printf(
         "steps per simulated s: %.0f; contact force evaluations per simulated s: %.0f (both wheels "
         "counted)\n",
-        sim.stepsTaken() / seconds, sys->forceEvaluations() / seconds);
+        static_cast<double>(sim.stepsTaken()) / seconds,
+        static_cast<double>(sys->forceEvaluations()) / seconds);
     std::printf("contact solutions shared by a step record and a force evaluation: %lld of %lld\n",
                 sys->recordCacheHits(), 2 * sim.stepsTaken());
     std::printf("wall time per contact force evaluation incl. Simbody overhead: %.2f us\n",

@@ -45,7 +45,7 @@ Response simulate(const SimulationCase& base, const PluginHost& host, const std:
   auto sys = makeWheelsetSystem(c, host);
   std::vector<double> oor(4096);
   for (std::size_t j = 0; j < oor.size(); ++j)
-    oor[j] = amplitude * std::sin(order * 2 * M_PI * j / 4096.0);
+    oor[j] = amplitude * std::sin(order * 2 * M_PI * static_cast<double>(j) / 4096.0);
   sys->setWheelOor(0, model::PeriodicGrid(oor));
   sys->setWheelOor(1, model::PeriodicGrid(oor));
   const double omega = sys->nominalSpinRate();

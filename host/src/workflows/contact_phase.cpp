@@ -31,11 +31,8 @@ const std::vector<ProbeQuantity>& responseQuantities() {
 }
 
 Json schema() {
-  return experimentSchema(
-      {{"wear",
-        Json::parse(R"json({"type": "object", "x-plugin": "wear", "default": {"plugin": "kth"},
-                                    "description": "wear model {plugin, params}"})json")},
-       {"contact_phase", Json::parse(R"json({"type": "object", "properties": {
+  return experimentSchema({{"wear", wearSectionSchema()},
+                           {"contact_phase", Json::parse(R"json({"type": "object", "properties": {
           "excitation": {"type": "string", "enum": ["both", "oor", "rail"], "default": "both",
                          "description": "wheel OOR, vertical rail irregularity, or both side by side"},
           "order": {"type": "integer", "minimum": 1, "maximum": 500, "default": 5,

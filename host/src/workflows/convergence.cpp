@@ -20,11 +20,8 @@ namespace polywear {
 namespace {
 
 Json schema() {
-  return experimentSchema(
-      {{"wear",
-        Json::parse(R"json({"type": "object", "x-plugin": "wear", "default": {"plugin": "kth"},
-                                    "description": "wear model {plugin, params}"})json")},
-       {"convergence", Json::parse(R"json({"type": "object", "properties": {
+  return experimentSchema({{"wear", wearSectionSchema()},
+                           {"convergence", Json::parse(R"json({"type": "object", "properties": {
           "revolutions": {"type": "integer", "minimum": 1, "maximum": 100000, "default": 40,
                           "description": "largest number of revolutions averaged"},
           "settling_s": {"type": "number", "minimum": 0, "maximum": 100, "default": 0.5, "unit": "s",

@@ -32,11 +32,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 Json schema() {
-  return experimentSchema(
-      {{"wear",
-        Json::parse(R"json({"type": "object", "x-plugin": "wear", "default": {"plugin": "kth"},
-                                    "description": "wear model {plugin, params}"})json")},
-       {"evolution", Json::parse(R"json({"type": "object", "properties": {
+  return experimentSchema({{"wear", wearSectionSchema()},
+                           {"evolution", Json::parse(R"json({"type": "object", "properties": {
           "iterations": {"type": "integer", "minimum": 1, "maximum": 100000, "default": 10,
                          "description": "OOR updates"},
           "revolutions": {"type": "integer", "minimum": 1, "maximum": 1000000, "default": 5,

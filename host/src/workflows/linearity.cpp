@@ -16,11 +16,8 @@ namespace polywear {
 namespace {
 
 Json schema() {
-  return experimentSchema(
-      {{"wear",
-        Json::parse(R"json({"type": "object", "x-plugin": "wear", "default": {"plugin": "kth"},
-                                    "description": "wear model {plugin, params}"})json")},
-       {"linearity", Json::parse(R"json({"type": "object", "properties": {
+  return experimentSchema({{"wear", wearSectionSchema()},
+                           {"linearity", Json::parse(R"json({"type": "object", "properties": {
           "oor": {"type": "array", "minItems": 1, "items": {"type": "object", "x-plugin": "excitation"},
                   "description": "the first excitation (usually the wheel OOR), {plugin, params} sections"},
           "track": {"type": "array", "minItems": 1, "items": {"type": "object", "x-plugin": "excitation"},

@@ -61,6 +61,13 @@ Json experimentSchema(const Json& extra, bool with_simulation) {
   return s;
 }
 
+Json wearSectionSchema() {
+  return {{"type", "object"},
+          {"x-plugin", "wear"},
+          {"default", {{"plugin", "kth"}}},
+          {"description", "wear model {plugin, params}"}};
+}
+
 void checkSimulationSections(const Json& config, Diagnostics& diag) {
   if (config.contains("model")) model::checkVehicleModel(config["model"], "/model", diag);
   const Json& tr = config["traction"];

@@ -21,6 +21,10 @@ Json simulationProperties();
 /** A top-level experiment schema: the shared properties, plus `extra` properties. **/
 Json experimentSchema(const Json& extra_properties, bool with_simulation = true);
 
+/** The `wear` section of experiments that evaluate one wear model: {plugin, params},
+KTH by default. **/
+Json wearSectionSchema();
+
 /** Cross-field checks of the shared sections. **/
 void checkSimulationSections(const Json& config, Diagnostics& diag);
 

@@ -17,11 +17,8 @@ namespace polywear {
 namespace {
 
 Json schema() {
-  return experimentSchema(
-      {{"wear",
-        Json::parse(R"json({"type": "object", "x-plugin": "wear", "default": {"plugin": "kth"},
-                                    "description": "wear model {plugin, params}"})json")},
-       {"wear_frf", Json::parse(R"json({"type": "object", "properties": {
+  return experimentSchema({{"wear", wearSectionSchema()},
+                           {"wear_frf", Json::parse(R"json({"type": "object", "properties": {
           "method": {"type": "string", "enum": ["speed_sweep", "multi_order"], "default": "speed_sweep",
                      "description": "speed_sweep: one order, speed swept (published); multi_order: many orders at speed_kmh"},
           "excitation": {"type": "string", "enum": ["oor", "rail"], "default": "oor",

@@ -24,30 +24,21 @@ class BrrWear {
   explicit BrrWear(const nlohmann::json& p)
       : density_(p.at("density_kg_per_m3").get<double>()),
         include_spin_(p.at("include_spin").get<bool>()),
-        k1_(p.at("k1_per_N").get<double>()),
-        k2_(p.at("k2").get<double>()),
-        k3_slope_(p.at("k3_slope_per_N").get<double>()),
-        k3_offset_(p.at("k3_offset").get<double>()),
-        boundary_12_(p.at("mild_severe_boundary_N").get<double>()),
-        boundary_23_(p.at("severe_catastrophic_boundary_N").get<double>()),
         per_area_(p.at("rate_basis").get<std::string>() == "ug_per_m_mm2") {
-    if (!(boundary_12_ < boundary_23_)) {
-      std::ostringstream os;
-      os << "severe_catastrophic_boundary_N (" << boundary_23_
-         << ") must be greater than mild_severe_boundary_N (" << boundary_12_ << ")";
-      throw std::invalid_argument(os.str());
-    }
+    law_.k1 = p.at("k1_per_N").get<double>();
+    law_.k2 = p.at("k2").get<double>();
+    law_.k3_slope = p.at("k3_slope_per_N").get<double>();
+    law_.k3_offset = p.at("k3_offset").get<double>();
+    law_.boundary_12 = p.at("mild_severe_boundary_N").get<double>();
+    law_.boundary_23 = p.at("severe_catastrophic_boundary_N").get<double>();
+    law_.checkBoundaries("mild_severe_boundary_N", "severe_catastrophic_boundary_N");
   }
 
   /** Wear rate (in the unit of rate_basis) for Tγ in N. Boundaries as quoted: mild
   below 100 N, severe from 100 N up to (not including) 200 N, catastrophic from 200 N.
   The quoted law is continuous at 100 N (0.25·100 = 25) and steps up from 25 to 84 at
   200 N; the step is kept: the rate still never falls as Tγ grows. **/
-  double calcRate(double t_gamma_N) const {
-    if (t_gamma_N < boundary_12_) return k1_ * t_gamma_N;
-    if (t_gamma_N < boundary_23_) return k2_;
-    return std::max(0.0, k3_slope_ * t_gamma_N - k3_offset_);
-  }
+  double calcRate(double t_gamma_N) const { return law_.calc(t_gamma_N); }
 
   void evaluate(const WearInput& in, WearOutput& out) {
     out = WearOutput{};
@@ -64,9 +55,8 @@ class BrrWear {
  private:
   double density_;
   bool include_spin_;
-  double k1_, k2_, k3_slope_, k3_offset_;
-  double boundary_12_, boundary_23_;
   bool per_area_;
+  polywear::wear::ThreeRegimeRate law_;
 };
 
 constexpr const char* kSchema = R"json({

@@ -5,6 +5,7 @@ turned into the depth of the tread strip (METHOD §3 step 2: volume per metre ro
 the patch width 2b). Header only; each plug-in compiles it into its own library. **/
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -99,6 +100,34 @@ inline void setFromMassRate(double mass_kg_per_m, double density_kg_per_m3, cons
                             WearOutput& out) {
   setFromVolumeRate(mass_kg_per_m / density_kg_per_m3, density_kg_per_m3, c, out);
 }
+
+/** A wear rate in three regimes against a load measure x (Tγ, or Tγ/A): k1·x below the
+first boundary (mild), k2 from there to the second boundary (severe), and the line
+max(0, k3_slope·x − k3_offset) above it (catastrophic). The published laws differ in
+whether the severe regime includes its upper boundary, and a plug-in may keep the
+catastrophic rate from falling below k2; both are members. **/
+struct ThreeRegimeRate {
+  double k1 = 0.0, k2 = 0.0, k3_slope = 0.0, k3_offset = 0.0;
+  double boundary_12 = 0.0, boundary_23 = 0.0;
+  bool severe_includes_boundary_23 = false;
+  bool catastrophic_at_least_k2 = false;
+
+  /** Throws unless boundary_12 < boundary_23; the names are the plug-in's keys. **/
+  void checkBoundaries(const char* key_12, const char* key_23) const {
+    if (boundary_12 < boundary_23) return;
+    std::ostringstream os;
+    os << key_23 << " (" << boundary_23 << ") must be greater than " << key_12 << " ("
+       << boundary_12 << ")";
+    throw std::invalid_argument(os.str());
+  }
+
+  double calc(double x) const {
+    if (x < boundary_12) return k1 * x;
+    if (x < boundary_23 || (severe_includes_boundary_23 && x == boundary_23)) return k2;
+    const double line = std::max(0.0, k3_slope * x - k3_offset);
+    return catastrophic_at_least_k2 ? std::max(k2, line) : line;
+  }
+};
 
 /** Unit conversions of the twin-disc laws, which are published in µg and mm². **/
 inline constexpr double kKgPerUg = 1.0e-9;

@@ -24,34 +24,27 @@ class UsfdWear {
  public:
   explicit UsfdWear(const nlohmann::json& p)
       : density_(p.at("density_kg_per_m3").get<double>()),
-        include_spin_(p.at("include_spin").get<bool>()),
-        k1_(p.at("k1_ug_per_N_m").get<double>()),
-        k2_(p.at("k2_ug_per_m_mm2").get<double>()),
-        k3_slope_(p.at("k3_slope_ug_per_N_m").get<double>()),
-        k3_offset_(p.at("k3_offset_ug_per_m_mm2").get<double>()),
-        boundary_12_(p.at("mild_severe_boundary_N_per_mm2").get<double>()),
-        boundary_23_(p.at("severe_catastrophic_boundary_N_per_mm2").get<double>()),
-        continuous_k3_(p.at("catastrophic_policy").get<std::string>() == "continuous") {
-    if (!(boundary_12_ < boundary_23_)) {
-      std::ostringstream os;
-      os << "severe_catastrophic_boundary_N_per_mm2 (" << boundary_23_
-         << ") must be greater than mild_severe_boundary_N_per_mm2 (" << boundary_12_ << ")";
-      throw std::invalid_argument(os.str());
-    }
+        include_spin_(p.at("include_spin").get<bool>()) {
+    law_.k1 = p.at("k1_ug_per_N_m").get<double>();
+    law_.k2 = p.at("k2_ug_per_m_mm2").get<double>();
+    law_.k3_slope = p.at("k3_slope_ug_per_N_m").get<double>();
+    law_.k3_offset = p.at("k3_offset_ug_per_m_mm2").get<double>();
+    law_.boundary_12 = p.at("mild_severe_boundary_N_per_mm2").get<double>();
+    law_.boundary_23 = p.at("severe_catastrophic_boundary_N_per_mm2").get<double>();
+    law_.severe_includes_boundary_23 = true;
+    // The published K3 line starts near zero at 77.2 N/mm² and reaches K2 only at
+    // ≈ 78.1 N/mm²; a wear rate that falls by orders of magnitude as the regime turns
+    // catastrophic is not physical, so by default the rate never drops below K2.
+    law_.catastrophic_at_least_k2 = p.at("catastrophic_policy").get<std::string>() == "continuous";
+    law_.checkBoundaries("mild_severe_boundary_N_per_mm2",
+                         "severe_catastrophic_boundary_N_per_mm2");
   }
 
   /** Wear rate in µg per metre rolled per mm² of contact, for Tγ/A in N/mm². Regimes as
   published: mild below the first boundary, severe from it up to and including the
   second, catastrophic above. **/
   double calcRate(double t_gamma_per_area_N_per_mm2) const {
-    const double x = t_gamma_per_area_N_per_mm2;
-    if (x < boundary_12_) return k1_ * x;
-    if (x <= boundary_23_) return k2_;
-    // The published K3 line starts near zero at 77.2 N/mm² and reaches K2 only at
-    // ≈ 78.1 N/mm²; a wear rate that falls by orders of magnitude as the regime turns
-    // catastrophic is not physical, so by default the rate never drops below K2.
-    const double line = std::max(0.0, k3_slope_ * x - k3_offset_);
-    return continuous_k3_ ? std::max(k2_, line) : line;
+    return law_.calc(t_gamma_per_area_N_per_mm2);
   }
 
   void evaluate(const WearInput& in, WearOutput& out) {
@@ -70,9 +63,7 @@ class UsfdWear {
  private:
   double density_;
   bool include_spin_;
-  double k1_, k2_, k3_slope_, k3_offset_;
-  double boundary_12_, boundary_23_;
-  bool continuous_k3_;
+  polywear::wear::ThreeRegimeRate law_;
 };
 
 constexpr const char* kSchema = R"json({
