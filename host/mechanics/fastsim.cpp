@@ -36,6 +36,21 @@ struct NoSink {
   void endStrip(double, double, double, double) {}
 };
 
+/** The traction (qx, qy) of an element from the adhesion estimate (px, py): kept when it
+lies within the traction bound, else scaled back onto it (sliding). True when sliding. **/
+inline bool limitToBound(double px, double py, double bound, double& qx, double& qy) {
+  const double m2 = px * px + py * py;
+  if (m2 > bound * bound) {
+    const double k = bound / std::sqrt(m2);
+    qx = px * k;
+    qy = py * k;
+    return true;
+  }
+  qx = px;
+  qy = py;
+  return false;
+}
+
 /** One strip at y of width dy (Kalker 1982, subroutine SIM): traction at the element
 centres, marching from the leading edge; the first step is half an element. The spin
 term of qy is integrated exactly: ∫ fy x dx over a step is fy x̄ Δx, x̄ its midpoint. The
@@ -59,17 +74,8 @@ inline void solveStrip(const Terms& u, double y, double dy, std::uint32_t nx, st
     const double px = qx - sx * step;
     const double py = qy - (u.uy + u.fy * xm) * step;
     const double bound = xl2 - x * x;
-    const double m2 = px * px + py * py;
-    const bool slipping = m2 > bound * bound;
-    if (slipping) {
-      const double k = bound / std::sqrt(m2);
-      qx = px * k;
-      qy = py * k;
-      ++nslip;
-    } else {
-      qx = px;
-      qy = py;
-    }
+    const bool slipping = limitToBound(px, py, bound, qx, qy);
+    nslip += slipping;
     sink.element(i, x, xm, step, bound, px, py, qx, qy, slipping);
     tx += qx;
     ty += qy;
@@ -110,29 +116,11 @@ inline void solveStripPair(const Terms& u, double y, double dy, std::uint32_t nx
     const double xm = 0.5 * (xo + x);
     const double sy = (u.uy + u.fy * xm) * step;
     const double bound = xl2 - x * x;
-    const double bound2 = bound * bound;
     const double pxu = qxu - sxu * step, pyu = qyu - sy;
     const double pxl = qxl - sxl * step, pyl = qyl - sy;
-    const double m2u = pxu * pxu + pyu * pyu, m2l = pxl * pxl + pyl * pyl;
-    const bool slipu = m2u > bound2, slipl = m2l > bound2;
-    if (slipu) {
-      const double k = bound / std::sqrt(m2u);
-      qxu = pxu * k;
-      qyu = pyu * k;
-      ++nslip;
-    } else {
-      qxu = pxu;
-      qyu = pyu;
-    }
-    if (slipl) {
-      const double k = bound / std::sqrt(m2l);
-      qxl = pxl * k;
-      qyl = pyl * k;
-      ++nslip;
-    } else {
-      qxl = pxl;
-      qyl = pyl;
-    }
+    const bool slipu = limitToBound(pxu, pyu, bound, qxu, qyu);
+    const bool slipl = limitToBound(pxl, pyl, bound, qxl, qyl);
+    nslip += slipu + slipl;
     upper.element(i, x, xm, step, bound, pxu, pyu, qxu, qyu, slipu);
     lower.element(i, x, xm, step, bound, pxl, pyl, qxl, qyl, slipl);
     txu += qxu;

@@ -7,12 +7,15 @@ revolutions, remove the mean, Fourier-filter to max_order, multiply by the ampli
 and subtract from that wheel's OOR. After every iteration the state is checkpointed and
 all results so far are rewritten (atomically), so an interrupted run loses at most the
 iteration in progress and `--resume` continues it bit for bit. **/
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "analysis/angle_grid.h"
@@ -41,7 +44,7 @@ Json schema() {
           "points_per_revolution": {"type": "integer", "minimum": 64, "maximum": 65536, "default": 4096,
                                     "description": "uniform angle grid of the wear and the OOR"},
           "amplification": {"type": "number", "exclusiveMinimum": 0, "default": 1e6,
-                            "description": "k: one iteration stands for k times its revolutions"},
+                            "description": "k: the wear averaged per revolution, times k, is removed each iteration, so one iteration stands for k revolutions of running"},
           "max_order": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 40,
                         "description": "highest order kept by the Fourier filter"},
           "lanczos": {"type": "boolean", "default": false,
@@ -49,7 +52,9 @@ Json schema() {
           "settling_revolutions": {"type": "number", "minimum": 0, "maximum": 1000, "default": 1,
                                    "description": "revolutions run and discarded before each segment"},
           "segments": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 1,
-                       "description": "independent segments per iteration (run in parallel with --jobs)"}}})json")}});
+                       "description": "independent segments per iteration (run in parallel with --jobs)"},
+          "max_oor_peak_to_peak_um": {"type": "number", "exclusiveMinimum": 0, "maximum": 1e6, "default": 1000, "unit": "um",
+                                      "description": "the run stops (exit 3) once a wheel's OOR exceeds this peak to peak: far beyond it the linear picture of the loop (METHOD 3) no longer holds"}}})json")}});
 }
 
 void check(const Json& config, Diagnostics& diag) {
@@ -65,6 +70,27 @@ void check(const Json& config, Diagnostics& diag) {
     diag.add("/evolution/segments", "got " + std::to_string(seg) +
                                         ", must not exceed revolutions (" + std::to_string(revs) +
                                         ")");
+}
+
+/** Peak-to-peak of a periodic grid, in µm. **/
+double peakToPeakUm(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return (*hi - *lo) * 1e6;
+}
+
+/** A value in µm to four significant digits, for messages. **/
+std::string formatUm(double v) {
+  std::ostringstream os;
+  os << std::setprecision(4) << v;
+  return os.str();
+}
+
+/** RMS of the difference of two grids, in µm. **/
+double rmsDifferenceUm(const std::vector<double>& a, const std::vector<double>& b) {
+  double sum = 0.0;
+  for (std::size_t j = 0; j < a.size() && j < b.size(); ++j) sum += (a[j] - b[j]) * (a[j] - b[j]);
+  return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size())) * 1e6;
 }
 
 /** Results of one finished iteration i (i ≥ 1), or the initial state (i = 0). **/
@@ -348,6 +374,37 @@ void run(RunContext& ctx) {
   Json status = {{"status", "running"}, {"contact_loss", nullptr}};
   writeResults(ctx, history, max_order, status, false);
 
+  const double oor_limit_um = e["max_oor_peak_to_peak_um"];
+  // Stops the run once a wheel's OOR is beyond the limit: after an update, and on resume.
+  auto checkOorLimit = [&]() {
+    const IterationState& last = history.back();
+    for (int w = 0; w < 2; ++w) {
+      const double pp = peakToPeakUm(last.oor[w]);
+      if (pp <= oor_limit_um) continue;
+      const char* wheel = w == 0 ? "left" : "right";
+      const double update = history.size() > 1
+                                ? rmsDifferenceUm(last.oor[w], history[history.size() - 2].oor[w])
+                                : 0.0;
+      status["status"] = "failed";
+      status["oor_limit"] = {{"iteration", last.iteration},
+                             {"wheel", wheel},
+                             {"peak_to_peak_um", pp},
+                             {"update_rms_um", update},
+                             {"limit_um", oor_limit_um}};
+      writeResults(ctx, history, max_order, status, true);
+      throw RunError(
+          "iteration " + std::to_string(last.iteration) + ": the OOR of the " + wheel +
+          " wheel is " + formatUm(pp) +
+          " um peak to peak, beyond evolution.max_oor_peak_to_peak_um (" +
+          formatNumber(oor_limit_um) + " um); the last update changed it by " + formatUm(update) +
+          " um RMS. The linear picture of the loop does not hold there: use a "
+          "smaller evolution.amplification (now " +
+          formatNumber(k) + ") with more iterations. Iterations 0.." +
+          std::to_string(last.iteration) + " are kept in " + ctx.results.root().string());
+    }
+  };
+  checkOorLimit();
+
   for (int i = first; i <= iterations; ++i) {
     const auto wall0 = std::chrono::steady_clock::now();
     const IterationState& prev = history.back();
@@ -476,6 +533,7 @@ void run(RunContext& ctx) {
     ctx.results.writeJson(checkpointName(i), toJson(next));
     history.push_back(std::move(next));
     writeResults(ctx, history, max_order, status, false);
+    checkOorLimit();
   }
   status["status"] = "done";
   ctx.progress.finish();

@@ -148,7 +148,8 @@ void writeFigures(RunContext& ctx, const std::vector<double>& f, const std::vect
                     " center font \",8\" tc rgb \"" + colours[k % 5] + "\"\n";
       }
       o.add("frequency_Hz", fo).add("order", no).add("tendency", eo);
-      const std::string of = fig.addData("orders_" + formatNumber(r.speed_m_s * 3.6) + "kmh", o);
+      const std::string of =
+          fig.addData("orders_" + formatNumber(std::round(r.speed_m_s * 36.0) / 10.0) + "kmh", o);
       plot += ", " + gnuplotQuote(of) + " using 1:3 with points pt 7 ps 0.8 lc rgb \"" +
               colours[k % 5] + "\" title " +
               gnuplotQuote("orders at " + formatNumber(std::round(r.speed_m_s * 36.0) / 10.0) +

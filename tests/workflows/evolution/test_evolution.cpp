@@ -151,10 +151,11 @@ TEST(Evolution, ContactLossStopsWithExitThreeAndKeepsFinishedIterations) {
   const std::map<std::string, std::string> env = {
       {"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
   // An amplification this large turns the first update into a millimetre-scale polygon.
-  auto r = test::runPolywear(
-      {"run", (dir / "small.json").string(), "--out", (dir / "o").string(), "--quiet", "--set",
-       "evolution.amplification=3e9", "--set", "evolution.segments=1"},
-      env);
+  auto r =
+      test::runPolywear({"run", (dir / "small.json").string(), "--out", (dir / "o").string(),
+                         "--quiet", "--set", "evolution.amplification=3e9", "--set",
+                         "evolution.segments=1", "--set", "evolution.max_oor_peak_to_peak_um=1e6"},
+                        env);
   EXPECT_EQ(r.exit_status, 3) << r.err;
   EXPECT_NE(r.err.find("wheel lost contact at t = "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Try a smaller evolution.amplification (now 3e+09)"), std::string::npos)
@@ -165,6 +166,39 @@ TEST(Evolution, ContactLossStopsWithExitThreeAndKeepsFinishedIterations) {
   EXPECT_EQ(s["contact_loss"]["iteration"], 2);
   EXPECT_EQ(s["left"]["amplitude_um"].size(), 2u);  // iterations 0 and 1 are kept
   EXPECT_TRUE(fs::exists(dir / "o" / "checkpoint" / "iteration_00001.json"));
+}
+
+TEST(Evolution, OorBeyondTheLimitStopsWithExitThreeAndKeepsTheIteration) {
+  test::TempDir dir("evo_limit");
+  test::writeFile(dir / "small.json", kSmall);
+  const std::map<std::string, std::string> env = {
+      {"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
+  // The first update grows the polygon to millimetres; the wheel still touches in
+  // iteration 1, so it is the limit that stops the run, before iteration 2 runs on it.
+  auto r = test::runPolywear(
+      {"run", (dir / "small.json").string(), "--out", (dir / "o").string(), "--quiet", "--set",
+       "evolution.amplification=3e9", "--set", "evolution.segments=1"},
+      env);
+  EXPECT_EQ(r.exit_status, 3) << r.err;
+  EXPECT_NE(r.err.find("iteration 1: the OOR of the "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("beyond evolution.max_oor_peak_to_peak_um (1000 um)"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("use a smaller evolution.amplification (now 3e+09)"), std::string::npos)
+      << r.err;
+  const Json s = readJsonFile(dir / "o" / "summary.json");
+  EXPECT_EQ(s["status"], "failed");
+  ASSERT_TRUE(s["oor_limit"].is_object());
+  EXPECT_EQ(s["oor_limit"]["iteration"], 1);
+  EXPECT_GT(s["oor_limit"]["peak_to_peak_um"].get<double>(), 1000.0);
+  EXPECT_EQ(s["left"]["amplitude_um"].size(), 2u);  // iterations 0 and 1 are kept
+
+  // A limit below the initial OOR stops before the first iteration, also on resume.
+  auto r0 = test::runPolywear({"run", (dir / "small.json").string(), "--out", (dir / "o0").string(),
+                               "--quiet", "--set", "evolution.max_oor_peak_to_peak_um=1"},
+                              env);
+  EXPECT_EQ(r0.exit_status, 3) << r0.err;
+  EXPECT_NE(r0.err.find("iteration 0: the OOR of the left wheel is "), std::string::npos) << r0.err;
+  EXPECT_FALSE(fs::exists(dir / "o0" / "checkpoint" / "iteration_00001.json"));
 }
 
 }  // namespace
