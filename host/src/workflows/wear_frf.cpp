@@ -23,6 +23,8 @@ Json schema() {
                      "description": "speed_sweep: one order, speed swept (published); multi_order: many orders at speed_kmh"},
           "excitation": {"type": "string", "enum": ["oor", "rail"], "default": "oor",
                          "description": "harmonic wheel OOR on both wheels, or vertical irregularity of both rails"},
+          "wheels": {"type": "string", "enum": ["in_phase", "anti_phase"], "default": "in_phase",
+                     "description": "in_phase: the same harmonic on both sides (H of the left-right mean); anti_phase: the right side shifted by 180 deg (H of half the left-right difference: roll, cross level)"},
           "order": {"type": "integer", "minimum": 1, "maximum": 500, "default": 5,
                     "description": "speed_sweep: the excitation has wavelength C / order"},
           "amplitude_um": {"type": "number", "exclusiveMinimum": 0, "maximum": 1000, "default": 10, "unit": "um",
@@ -171,6 +173,7 @@ void run(RunContext& ctx) {
   const Json& s = ctx.config["wear_frf"];
   const double C = c.circumference_m();
   const std::string method = s["method"], channel = s["excitation"];
+  const bool anti_phase = s["wheels"] == "anti_phase";
   const int revolutions = s["revolutions"];
   const std::size_t M = s["points_per_revolution"].get<std::size_t>();
   const double settle = s["settling_s"];
@@ -186,8 +189,11 @@ void run(RunContext& ctx) {
                     channel == "oor" ? ProbeQuantity::Oor : ProbeQuantity::RailVertical};
     const ProbeOutput out =
         runWheelsetProbe(ce, ctx.plugins, ctx.config["wear"],
-                         harmonicExcitationSections(ctx.plugins, channel, e, C), o);
-    return frf::ProbeGrids{wheelAverage(out, 1), {wheelAverage(out, 0)}};
+                         harmonicExcitationSections(ctx.plugins, channel, e, C, anti_phase), o);
+    // In anti-phase the symmetric part is zero: the transfer is that of half the
+    // left-right difference, excitation and wear alike.
+    const double sign = anti_phase ? -1.0 : 1.0;
+    return frf::ProbeGrids{wheelAverage(out, 1, sign), {wheelAverage(out, 0, sign)}};
   };
   const frf::ProbeRunner runner =
       makeSweepRunner(ctx.options.jobs, ctx.progress, "wear_frf " + method);
@@ -276,6 +282,7 @@ void run(RunContext& ctx) {
 
   const std::string what =
       (channel == "oor" ? std::string("wheel OOR") : std::string("vertical rail irregularity")) +
+      (anti_phase ? std::string(" in anti-phase left/right") : std::string()) +
       (method == "speed_sweep"
            ? ", order " + s["order"].dump() + " swept in speed"
            : ", orders " + s["first_order"].dump() + "–" + s["last_order"].dump() + " at " +
@@ -286,6 +293,7 @@ void run(RunContext& ctx) {
       {"type", "wear_frf"},
       {"method", method},
       {"excitation", channel},
+      {"wheels", s["wheels"]},
       {"circumference_m", C},
       {"amplitude_unit", "m of wear depth per passage per m of excitation (dimensionless)"},
       {"frequency_Hz", f},

@@ -181,29 +181,35 @@ Json resolvedExcitationSection(const PluginHost& host, Json section) {
 }
 
 Json harmonicExcitationSections(const PluginHost& host, const std::string& channel,
-                                const frf::HarmonicExcitation& e, double C) {
+                                const frf::HarmonicExcitation& e, double C, bool anti_phase) {
   Json list = Json::array();
-  if (channel == "oor") {
-    Json harmonics = Json::array();
-    for (std::size_t i = 0; i < e.orders.size(); ++i) {
-      double ph = std::fmod(e.phases_rad[i] * 180.0 / kPi, 360.0);
-      harmonics.push_back(
-          {{"order", e.orders[i]}, {"amplitude_um", e.amplitudes_m[i] * 1e6}, {"phase_deg", ph}});
-    }
-    list.push_back(resolvedExcitationSection(
-        host,
-        {{"plugin", "oor"},
-         {"params", {{"wheel", "both"}, {"source", "harmonics"}, {"harmonics", harmonics}}}}));
-  } else {
-    for (std::size_t i = 0; i < e.orders.size(); ++i) {
-      double ph = std::fmod(e.phases_rad[i] * 180.0 / kPi, 360.0);
-      list.push_back(resolvedExcitationSection(host, {{"plugin", "rail_harmonic"},
-                                                      {"params",
-                                                       {{"wavelength_m", C / e.orders[i]},
-                                                        {"amplitude_um", e.amplitudes_m[i] * 1e6},
-                                                        {"phase_deg", ph},
-                                                        {"component", "vertical"},
-                                                        {"rail", "both"}}}}));
+  // One section for both sides, or one per side with the right one shifted by 180°.
+  const std::vector<std::pair<std::string, double>> sides =
+      anti_phase ? std::vector<std::pair<std::string, double>>{{"left", 0.0}, {"right", 180.0}}
+                 : std::vector<std::pair<std::string, double>>{{"both", 0.0}};
+  for (const auto& [side, shift_deg] : sides) {
+    auto phaseDeg = [&](std::size_t i) {
+      return std::fmod(e.phases_rad[i] * 180.0 / kPi + shift_deg, 360.0);
+    };
+    if (channel == "oor") {
+      Json harmonics = Json::array();
+      for (std::size_t i = 0; i < e.orders.size(); ++i)
+        harmonics.push_back({{"order", e.orders[i]},
+                             {"amplitude_um", e.amplitudes_m[i] * 1e6},
+                             {"phase_deg", phaseDeg(i)}});
+      list.push_back(resolvedExcitationSection(
+          host,
+          {{"plugin", "oor"},
+           {"params", {{"wheel", side}, {"source", "harmonics"}, {"harmonics", harmonics}}}}));
+    } else {
+      for (std::size_t i = 0; i < e.orders.size(); ++i)
+        list.push_back(resolvedExcitationSection(host, {{"plugin", "rail_harmonic"},
+                                                        {"params",
+                                                         {{"wavelength_m", C / e.orders[i]},
+                                                          {"amplitude_um", e.amplitudes_m[i] * 1e6},
+                                                          {"phase_deg", phaseDeg(i)},
+                                                          {"component", "vertical"},
+                                                          {"rail", side}}}}));
     }
   }
   return list;
@@ -236,9 +242,9 @@ frf::ProbeRunner makeSweepRunner(int jobs, Progress& progress, const std::string
   };
 }
 
-std::vector<double> wheelAverage(const ProbeOutput& out, std::size_t q) {
+std::vector<double> wheelAverage(const ProbeOutput& out, std::size_t q, double right_sign) {
   std::vector<double> a = out.grids[0][q];
-  for (std::size_t j = 0; j < a.size(); ++j) a[j] = 0.5 * (a[j] + out.grids[1][q][j]);
+  for (std::size_t j = 0; j < a.size(); ++j) a[j] = 0.5 * (a[j] + right_sign * out.grids[1][q][j]);
   return a;
 }
 

@@ -67,9 +67,11 @@ ProbeOutput runWheelsetProbe(const SimulationCase& c, const PluginHost& host, co
                              std::atomic<double>* revolutions_done = nullptr);
 
 /** Excitation sections (validated, defaults filled) for a harmonic request on both
-wheels (`oor`) or as vertical irregularity of both rails (`rail`, wavelength C/n). **/
+wheels (`oor`) or as vertical irregularity of both rails (`rail`, wavelength C/n); with
+`anti_phase` the right side gets every harmonic shifted by 180°. **/
 Json harmonicExcitationSections(const PluginHost& host, const std::string& channel,
-                                const frf::HarmonicExcitation& e, double circumference_m);
+                                const frf::HarmonicExcitation& e, double circumference_m,
+                                bool anti_phase = false);
 
 /** Validates a {plugin, params} excitation section built in code; throws RunError. **/
 Json resolvedExcitationSection(const PluginHost& host, Json section);
@@ -78,7 +80,9 @@ Json resolvedExcitationSection(const PluginHost& host, Json section);
 a sweep (runSweep: threads and MPI ranks) and reports them done on `progress`. **/
 frf::ProbeRunner makeSweepRunner(int jobs, Progress& progress, const std::string& task);
 
-/** The average of the two wheels' grids. **/
-std::vector<double> wheelAverage(const ProbeOutput& out, std::size_t quantity);
+/** Half the sum of the two wheels' grids, (left + right)/2; with right_sign = −1 half
+their difference, (left − right)/2. **/
+std::vector<double> wheelAverage(const ProbeOutput& out, std::size_t quantity,
+                                 double right_sign = 1.0);
 
 }  // namespace polywear

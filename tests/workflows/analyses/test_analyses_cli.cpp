@@ -100,6 +100,28 @@ TEST_F(Analyses, WearFrfMultiOrderWritesTheContract) {
   expectFigure("multi", "tendency");
 }
 
+TEST_F(Analyses, WearFrfInAntiPhaseGrowsTheRollBandThatInPhaseDiminishes) {
+  // Orders 22–26 at 70 km/h are 109–129 Hz: above P2 (~56 Hz), so in phase on both wheels
+  // the wear follows the excitation (diminishing); below the roll of the wheelset on its
+  // contact springs (normal-force difference peaking at ~150 Hz), so in anti-phase the
+  // wear is in anti-phase with the OOR (growing): the band the full FRA evolution grows.
+  const std::vector<std::string> band = {"wear_frf.first_order=22", "wear_frf.last_order=26",
+                                         "wear_frf.revolutions=1", "wear_frf.settling_s=0.3"};
+  const Json anti = run("wear_frf_multi_order_70kmh_anti_phase.json", "anti", band);
+  const Json in = run("wear_frf_multi_order_70kmh.json", "in", band);
+  expectFrfContract(anti, 5);
+  expectFrfContract(in, 5);
+  EXPECT_EQ(anti["wheels"], "anti_phase");
+  EXPECT_EQ(in["wheels"], "in_phase");
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_GT(std::abs(anti["phase_deg"][i].get<double>()), 90.0) << "order " << 22 + i;
+    EXPECT_LT(std::abs(in["phase_deg"][i].get<double>()), 90.0) << "order " << 22 + i;
+  }
+  std::vector<double> growing = anti["speeds"][0]["growing_orders"];
+  EXPECT_EQ(growing, (std::vector<double>{22, 23, 24, 25, 26}));
+  EXPECT_TRUE(in["speeds"][0]["growing_orders"].empty());
+}
+
 TEST_F(Analyses, ConvergenceForCOver5p3HasMinimaAtMultiplesOf10) {
   const Json s = run("convergence_rail_c_over_5p3.json", "conv", {"convergence.revolutions=21"});
   ASSERT_TRUE(s.is_object());
