@@ -187,7 +187,9 @@ Json harmonicExcitationSections(const PluginHost& host, const std::string& chann
   const std::vector<std::pair<std::string, double>> sides =
       anti_phase ? std::vector<std::pair<std::string, double>>{{"left", 0.0}, {"right", 180.0}}
                  : std::vector<std::pair<std::string, double>>{{"both", 0.0}};
-  for (const auto& [side, shift_deg] : sides) {
+  for (const auto& side_shift : sides) {
+    const std::string& side = side_shift.first;
+    const double shift_deg = side_shift.second;  // a lambda may not capture a binding in C++17
     auto phaseDeg = [&](std::size_t i) {
       return std::fmod(e.phases_rad[i] * 180.0 / kPi + shift_deg, 360.0);
     };
