@@ -13,9 +13,7 @@ iteration in progress and `--resume` continues it bit for bit. **/
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
 #include "analysis/angle_grid.h"
@@ -77,13 +75,6 @@ double peakToPeakUm(const std::vector<double>& v) {
   if (v.empty()) return 0.0;
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
   return (*hi - *lo) * 1e6;
-}
-
-/** A value in µm to four significant digits, for messages. **/
-std::string formatUm(double v) {
-  std::ostringstream os;
-  os << std::setprecision(4) << v;
-  return os.str();
 }
 
 /** RMS of the difference of two grids, in µm. **/
@@ -392,15 +383,16 @@ void run(RunContext& ctx) {
                              {"update_rms_um", update},
                              {"limit_um", oor_limit_um}};
       writeResults(ctx, history, max_order, status, true);
-      throw RunError(
-          "iteration " + std::to_string(last.iteration) + ": the OOR of the " + wheel +
-          " wheel is " + formatUm(pp) +
-          " um peak to peak, beyond evolution.max_oor_peak_to_peak_um (" +
-          formatNumber(oor_limit_um) + " um); the last update changed it by " + formatUm(update) +
-          " um RMS. The linear picture of the loop does not hold there: use a "
-          "smaller evolution.amplification (now " +
-          formatNumber(k) + ") with more iterations. Iterations 0.." +
-          std::to_string(last.iteration) + " are kept in " + ctx.results.root().string());
+      throw RunError("iteration " + std::to_string(last.iteration) + ": the OOR of the " + wheel +
+                     " wheel is " + formatNumber(std::round(pp * 10.0) / 10.0) +
+                     " um peak to peak, beyond evolution.max_oor_peak_to_peak_um (" +
+                     formatNumber(oor_limit_um) + " um); the last update changed it by " +
+                     formatNumber(std::round(update * 10.0) / 10.0) +
+                     " um RMS. The linear picture of the loop does not hold there: use a "
+                     "smaller evolution.amplification (now " +
+                     formatNumber(k) + ") with more iterations. Iterations 0.." +
+                     std::to_string(last.iteration) + " are kept in " +
+                     ctx.results.root().string());
     }
   };
   checkOorLimit();
