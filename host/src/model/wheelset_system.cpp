@@ -174,19 +174,20 @@ void WheelsetSystem::Impl::frameAttachment(double t, double sigma, Vec3& pos, Ve
   if (!p.frame_follows_track) return;
   const double V = run->speed_m_s;
   const double x = run->track_start_m + V * t;
-  double zl = 0, dzl = 0, zr = 0, dzr = 0, yl = 0, dyl = 0, yr = 0, dyr = 0;
+  double zl = 0, dzl = 0, zr = 0, dzr = 0, yl = 0, dyl = 0, ddyl = 0, yr = 0, dyr = 0, ddyr = 0;
   inputs->rail_vertical_m[0].evaluate(x, zl, dzl);
   inputs->rail_vertical_m[1].evaluate(x, zr, dzr);
-  inputs->rail_lateral_m[0].evaluate(x, yl, dyl);
-  inputs->rail_lateral_m[1].evaluate(x, yr, dyr);
+  inputs->rail_lateral_m[0].evaluate(x, yl, dyl, ddyl);
+  inputs->rail_lateral_m[1].evaluate(x, yr, dyr, ddyr);
   // Mean line: lateral and vertical offset, its direction (yaw) and cross level (roll).
   const double l = p.lateral_half_spacing_m, half = rail_half_spacing;
   const double y = 0.5 * (yl + yr), z = 0.5 * (zl + zr), roll = (zl - zr) / (2.0 * half);
   const double dy = 0.5 * (dyl + dyr), dz = 0.5 * (dzl + dzr), droll = (dzl - dzr) / (2.0 * half);
+  const double ddy = 0.5 * (ddyl + ddyr);
   const double yaw = dy;  // small angles: the line's slope
   pos += Vec3(-sigma * l * yaw, y, z + sigma * l * roll);
-  // d/dt = V d/dx; the yaw rate (V y'') is left out: y'' of the sampled line is not smooth.
-  vel = Vec3(0, V * dy, V * (dz + sigma * l * droll));
+  // d/dt = V d/dx; the yaw rate is V y″.
+  vel = Vec3(-sigma * l * V * ddy, V * dy, V * (dz + sigma * l * droll));
 }
 
 void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRecord& rec) const {
@@ -205,9 +206,9 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
   const Vec3& v_S = k.v_S;
   const Vec3& w_S = k.w_S;
   const double x_track = run->track_start_m + V * t + p_O[0];
-  double z_irr = 0, dz_irr = 0, y_irr = 0, dy_irr = 0;
-  inputs->rail_vertical_m[side].evaluate(x_track, z_irr, dz_irr);
-  inputs->rail_lateral_m[side].evaluate(x_track, y_irr, dy_irr);
+  double z_irr = 0, dz_irr = 0, ddz_irr = 0;
+  inputs->rail_vertical_m[side].evaluate(x_track, z_irr, dz_irr, ddz_irr);
+  const double y_irr = inputs->rail_lateral_m[side].value(x_track);
   const double roll_S = k.roll_s;
   double z_rail = k.z_s + sigma * rail_half_spacing * std::sin(roll_S) + z_irr;
   double vz_pad = 0.0;
@@ -219,30 +220,50 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
 
   rec.track_position_m = x_track;
   rec.rail_vertical_m = z_irr;
+  rec.rail_slope = dz_irr;
   rec.lateral_shift_m = p_O[1] - y_rail;
   model->geometry->find(side, rec.lateral_shift_m, roll - roll_S, rec.geometry);
   const geometry::WheelRailContact& g = rec.geometry;
 
+  // The wheel's radius at material angle θ is R(θ) = r + ΔR(θ); the material point a
+  // ground angle β ahead of the bottom has θ = spin + β (the spin turns the bottom
+  // backwards).
+  double dR = 0, dR1 = 0, dR2 = 0;
+  oor[side].evaluate(spin, dR, dR1, dR2);
   rec.wheel_angle_rad = spin;
-  rec.oor_m = oor[side].value(spin);
-  rec.rolling_radius_m = g.rolling_radius_m + rec.oor_m;
-  const Vec3 r_OC = R_GW * Vec3(0.0, g.y_wheel_m, -rec.rolling_radius_m);
+  rec.oor_m = dR;
+  rec.oor_slope_m_per_rad = dR1;
+  rec.rolling_radius_m = g.rolling_radius_m + dR;
+  const double R = rec.rolling_radius_m;
+
+  // Contact point and normal to first order in the longitudinal slopes. Near the bottom
+  // the wheel's surface has slope β − R′/R along the track, so it touches the rail (slope
+  // z′) at β = z′ + R′/R: the contact point lies R z′ + R′ ahead of the axle, and the
+  // common normal is the rail's, tilted back by z′. The normal force then pushes the
+  // wheelset back by N z′ on a rising rail and turns it by N R′ on a wheel whose radius
+  // grows ahead — the generalised forces of the contact potential, whose penetration
+  // depends on the track position through z(x) and on the spin angle through ΔR(θ).
+  rec.contact_point_shift_m = R * dz_irr + dR1;
+  const Vec3 r_OC = R_GW * Vec3(rec.contact_point_shift_m, g.y_wheel_m, -R);
   rec.point_G = p_O + r_OC;
 
   const double sg = std::sin(g.contact_angle_rad), cg = std::cos(g.contact_angle_rad);
-  const UnitVec3 n(R_GW * Vec3(0.0, -sigma * sg, cg));
+  const UnitVec3 n(R_GW * Vec3(-dz_irr * cg, -sigma * sg, cg));
   const Vec3 axle = R_GW * Vec3(0.0, 1.0, 0.0);
   const UnitVec3 x_C(cross(axle, n));
   const Vec3 y_C = cross(n, x_C);
 
-  rec.penetration_vertical_m = g.z_touch_m + z_rail + rec.oor_m - p_O[2];
+  rec.penetration_vertical_m = g.z_touch_m + z_rail + dR - p_O[2];
   const double delta_n = rec.penetration_vertical_m * n[2];
 
-  // Material velocities at the contact point: wheel, and rail (moving back at −V; its
-  // irregularity enters as surface velocity V·d/dx, i.e. as a relative yaw and pitch).
+  // Creepage: the relative velocity of the wheel's and the rail's *material* at the
+  // contact point, over V. The rail's material is at rest on the track whatever its
+  // shape, so in this frame it moves at (−V, 0, 0) plus the sleeper's (and pad's)
+  // motion; the rail's shape enters through where the contact is (lateral shift, contact
+  // point, normal), not through the rail's velocity. A wheelset that follows a rail laid
+  // at a constant angle (ẏ = Vα, ψ = α) has no creepage.
   const Vec3 v_wheel = v_O + cross(w_W, r_OC);
-  const Vec3 v_rail =
-      v_S + cross(w_S, rec.point_G - p_S) + Vec3(-V, V * dy_irr, V * dz_irr + vz_pad);
+  const Vec3 v_rail = v_S + cross(w_S, rec.point_G - p_S) + Vec3(-V, 0.0, vz_pad);
   const Vec3 dv = v_wheel - v_rail;
 
   ContactInput& in = rec.input;
@@ -252,10 +273,26 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
   in.penetration_m = std::max(0.0, delta_n);
   in.normal_force_N = 0.0;
   in.shape_input = ShapeInput::Curvatures;
-  in.curvatures.wheel_rolling_1_per_m = cg / rec.rolling_radius_m;
   in.curvatures.wheel_transverse_1_per_m = g.wheel_transverse_curvature_1_per_m;
-  in.curvatures.rail_rolling_1_per_m = 0.0;
   in.curvatures.rail_transverse_1_per_m = g.rail_transverse_curvature_1_per_m;
+  if (run->contact_shape_from_waviness) {
+    // Curvature of the polar curve R(θ) (convex positive), (R² + 2R′² − R R″)/(R² + R′²)^3/2
+    // ≈ (1/r)(1 + (n² − 1) A sin nθ / r) for ΔR = A sin nθ: a crest is sharper. The rail's
+    // own longitudinal curvature is −z″. Both are seen along the normal (× cos γ, Meusnier).
+    const double R1sq = dR1 * dR1;
+    double k_wheel = cg * (R * R + 2.0 * R1sq - R * dR2) / std::pow(R * R + R1sq, 1.5);
+    const double k_rail = -cg * ddz_irr;
+    // A wheel or rail locally so wavy that the two surfaces conform along the track is
+    // outside the Hertzian picture; keep the relative curvature at a tenth of the round
+    // wheel's (reached only far beyond the linear range: a 40th order of 350 µm).
+    const double k_min = 0.1 * cg / R;
+    if (k_wheel + k_rail < k_min) k_wheel = k_min - k_rail;
+    in.curvatures.wheel_rolling_1_per_m = k_wheel;
+    in.curvatures.rail_rolling_1_per_m = k_rail;
+  } else {
+    in.curvatures.wheel_rolling_1_per_m = cg / R;
+    in.curvatures.rail_rolling_1_per_m = 0.0;
+  }
   in.creepage.longitudinal = dot(dv, x_C) / V;
   in.creepage.lateral = dot(dv, y_C) / V;
   in.creepage.spin_1_per_m = dot(w_W - w_S, n) / V;
@@ -532,6 +569,49 @@ double WheelsetSystem::staticWheelLoad() const {
   return model_.suspension.preload_N + 0.5 * model_.wheelset.mass_kg * model_.gravity_m_per_s2;
 }
 
+std::vector<WheelsetSystem::Coordinate> WheelsetSystem::coordinates() const {
+  const Impl& im = *impl_;
+  std::vector<Coordinate> c;
+  const char* names[6] = {"yaw", "roll", "spin", "vertical", "longitudinal", "lateral"};
+  const char* units[6] = {"rad", "rad", "rad", "m", "m", "m"};
+  for (int i = 0; i < 6; ++i) c.push_back({"wheelset", names[i], units[i], im.wq + i, im.wu + i});
+  if (im.sleeper_planar) {  // q = [roll, lateral, vertical]
+    if (model_.sleeper.roll_dof) c.push_back({"sleeper", "roll", "rad", im.sq, im.su});
+    if (model_.sleeper.lateral_dof) c.push_back({"sleeper", "lateral", "m", im.sq + 1, im.su + 1});
+    c.push_back({"sleeper", "vertical", "m", im.sq + 2, im.su + 2});
+  } else {
+    c.push_back({"sleeper", "vertical", "m", im.sq, im.su});
+  }
+  if (model_.rail_pads.enabled)
+    for (int side = 0; side < 2; ++side)
+      c.push_back({side == 0 ? "left_rail" : "right_rail", "vertical", "m", im.rq[side],
+                   im.ru[side]});
+  return c;
+}
+
+void WheelsetSystem::addToCoordinate(State& s, const Coordinate& c, bool speed,
+                                     double delta) const {
+  const Impl& im = *impl_;
+  const MobilizedBody* mb = &im.wheelset;
+  int first = 0;
+  if (c.body == "wheelset") {
+    first = im.wq;
+  } else if (c.body == "sleeper") {
+    mb = &im.sleeper;
+    first = im.sq;
+  } else {
+    const int side = c.body == "left_rail" ? 0 : 1;
+    mb = &im.rails[side];
+    first = im.rq[side];
+  }
+  // Bushing, Planar and Slider have as many u as q, in the same order.
+  const int local = c.q_index - first;
+  if (speed)
+    mb->setOneU(s, local, mb->getOneU(s, local) + delta);
+  else
+    mb->setOneQ(s, local, mb->getOneQ(s, local) + delta);
+}
+
 void WheelsetSystem::calcContact(const State& s, std::uint32_t side, ContactRecord& out) const {
   impl_->compute(s, side, out);
 }
@@ -556,7 +636,7 @@ long long WheelsetSystem::recordCacheHits() const {
   return impl_->cache_hits;
 }
 
-State WheelsetSystem::initialState(double t0, double theta0) {
+State WheelsetSystem::initialState(double t0, double theta0, double lateral_offset_m) {
   Impl& im = *impl_;
   im.failure.clear();
   State s = system_.getDefaultState();
@@ -586,6 +666,33 @@ State WheelsetSystem::initialState(double t0, double theta0) {
   im.traction_torque_Nm = 0.0;
   im.wheelset.setOneQ(s, kSpin, theta0);
   im.wheelset.setOneU(s, kSpin, V / r0);
+  // Laterally on the track's mean line (plus the requested offset), heading along it.
+  {
+    Vec3 fl, fr, vl, vr;
+    im.frameAttachment(t0, 1.0, fl, vl);
+    im.frameAttachment(t0, -1.0, fr, vr);
+    double y = 0.0;
+    if (model_.suspension.frame_follows_track) {
+      y = 0.5 * (fl[1] + fr[1]);
+      im.wheelset.setOneQ(s, kYaw,
+                          -(fl[0] - fr[0]) / (2.0 * model_.suspension.lateral_half_spacing_m));
+      im.wheelset.setOneU(s, kLateral, 0.5 * (vl[1] + vr[1]));
+      im.wheelset.setOneU(s, kYaw,
+                          -(vl[0] - vr[0]) / (2.0 * model_.suspension.lateral_half_spacing_m));
+    }
+    im.wheelset.setOneQ(s, kLateral, y + lateral_offset_m);
+  }
+  system_.realize(s, Stage::Velocity);
+  // The spin rate that rolls the wheelset without mean creepage: V over the mean rolling
+  // radius of both wheels where they stand (off the centre, or on a gauge irregularity,
+  // it differs from the centred radius r0).
+  double r_mean = 0.0;
+  for (std::uint32_t side = 0; side < 2; ++side) {
+    ContactRecord rec;
+    im.compute(s, side, rec);
+    r_mean += 0.5 * rec.geometry.rolling_radius_m;
+  }
+  im.wheelset.setOneU(s, kSpin, V / r_mean);
   system_.realize(s, Stage::Velocity);
 
   // Normal force from the vertical balance of each wheel, and the penetration that
@@ -665,24 +772,12 @@ State WheelsetSystem::initialState(double t0, double theta0) {
     }
   }
   // Spin rate for the creepage: ξ = (V − Ω r)/V.
-  im.wheelset.setOneU(s, kSpin, V * (1.0 - xi) / r0);
+  im.wheelset.setOneU(s, kSpin, V * (1.0 - xi) / r_mean);
   system_.realize(s, Stage::Velocity);
 
   double dz_l = 0, dz_r = 0;
-  const ContactOutput out_l = solveWheelPenetration(0, xi, dz_l);
-  const ContactOutput out_r = solveWheelPenetration(1, xi, dz_r);
-  // Laterally on the track's mean line, heading along it.
-  {
-    Vec3 fl, fr, vl, vr;
-    im.frameAttachment(t0, 1.0, fl, vl);
-    im.frameAttachment(t0, -1.0, fr, vr);
-    if (model_.suspension.frame_follows_track) {
-      im.wheelset.setOneQ(s, kLateral, 0.5 * (fl[1] + fr[1]));
-      im.wheelset.setOneQ(s, kYaw,
-                          -(fl[0] - fr[0]) / (2.0 * model_.suspension.lateral_half_spacing_m));
-      im.wheelset.setOneU(s, kLateral, 0.5 * (vl[1] + vr[1]));
-    }
-  }
+  solveWheelPenetration(0, xi, dz_l);
+  solveWheelPenetration(1, xi, dz_r);
   // Axle height and roll that give both penetrations (differences come from OOR or rail
   // irregularity at t0): z = z_touch + z_rail + ΔR − δ_z per wheel, solved by iteration.
   double z = 0.0, roll = 0.0;
@@ -714,9 +809,17 @@ State WheelsetSystem::initialState(double t0, double theta0) {
     im.frameAttachment(t0, -1.0, fr, vr);
     im.suspension_ref_z = z - 0.5 * (fl[2] + fr[2]);
   }
-  // Longitudinal: the creep forces stretch the longitudinal springs.
-  const double Fx = out_l.force_longitudinal_N + out_r.force_longitudinal_N;
+  // Longitudinal: the contact forces (creep forces, and the normal force's component on
+  // a sloped rail) stretch the longitudinal springs.
   im.suspension_ref_x = 0.0;
+  im.wheelset.setOneQ(s, kLongitudinal, 0.0);
+  system_.realize(s, Stage::Velocity);
+  double Fx = 0.0;
+  for (std::uint32_t side = 0; side < 2; ++side) {
+    ContactRecord rec;
+    im.compute(s, side, rec);
+    Fx += rec.force_G[0];
+  }
   const double kx = 2.0 * model_.suspension.stiffness_longitudinal_N_per_m;
   im.wheelset.setOneQ(s, kLongitudinal, kx > 0 ? Fx / kx : 0.0);
   system_.realize(s, Stage::Acceleration);

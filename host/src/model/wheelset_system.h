@@ -25,6 +25,7 @@ per wheel which asks the geometry and the contact plug-in. Gravity on. **/
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "model/track_inputs.h"
 #include "model/vehicle_model.h"
@@ -45,6 +46,10 @@ struct RunSettings {
   double track_start_m = 0.0;  ///< track position of the wheelset at t = 0
   TractionSettings traction;
   bool allow_flight = false;  ///< lift-off allowed (else a run error)
+  /** The contact's longitudinal curvatures include the wheel's own polar curvature with
+  its OOR and the rail's longitudinal curvature −z″ (off: the wheel's radius 1/(r + ΔR)
+  only, the rail straight along the track — the "radius only" treatment). **/
+  bool contact_shape_from_waviness = true;
 };
 
 /** Everything about one contact at one instant. **/
@@ -54,7 +59,12 @@ struct ContactRecord {
   double lateral_shift_m = 0.0;   ///< wheelset relative to this rail
   double penetration_vertical_m = 0.0;
   double oor_m = 0.0;             ///< radius deviation at the contact
+  double oor_slope_m_per_rad = 0.0;  ///< dΔR/dθ at the contact
   double rail_vertical_m = 0.0;   ///< rail irregularity at the contact
+  double rail_slope = 0.0;        ///< dz/dx of the rail irregularity at the contact
+  /** Longitudinal offset of the contact point from below the axle, along the wheelset's
+  heading: where the wheel's and the rail's slopes agree, r·z′ + dΔR/dθ (first order). **/
+  double contact_point_shift_m = 0.0;
   double rolling_radius_m = 0.0;  ///< including the OOR
   bool in_contact = false;
   geometry::WheelRailContact geometry;
@@ -94,8 +104,11 @@ class WheelsetSystem {
 
   /** Static equilibrium at time t0 with the wheel at material angle theta0_rad at the
   contact: preload and weight carried, spin rate for the traction setting, springs at
-  rest length so that the preload is exactly carried. **/
-  SimTK::State initialState(double t0_s = 0.0, double theta0_rad = 0.0);
+  rest length so that the preload is exactly carried. With `lateral_offset_m` the
+  wheelset starts that far to the left of the track's mean line, both wheels on their
+  rails (its height and roll follow), at rest laterally: a release from an offset. **/
+  SimTK::State initialState(double t0_s = 0.0, double theta0_rad = 0.0,
+                            double lateral_offset_m = 0.0);
 
   const SimTK::MultibodySystem& system() const { return system_; }
   SimTK::MultibodySystem& updSystem() { return system_; }
@@ -127,6 +140,20 @@ wheels): the stiffness an explicit integrator must resolve. **/
 
   /** Static wheel load carried by each wheel: preload + half the wheelset weight. **/
   double staticWheelLoad() const;
+
+  /** One free generalised coordinate of the system and its speed. **/
+  struct Coordinate {
+    std::string body;       ///< "wheelset", "sleeper", "left_rail", "right_rail"
+    std::string direction;  ///< "lateral", "vertical", "longitudinal", "roll", "yaw", "spin"
+    std::string unit;       ///< "m" or "rad"
+    int q_index = 0, u_index = 0;
+  };
+  /** The free coordinates (those no constraint holds fixed), wheelset first. **/
+  std::vector<Coordinate> coordinates() const;
+  /** Adds `delta` to coordinate c (or to its speed) in s. Through the mobilizers, not
+  State::updQ(): that inline accessor, compiled into this program, would not match the
+  layout of the Simbody library's own build of the state's cache entries. **/
+  void addToCoordinate(SimTK::State& s, const Coordinate& c, bool speed, double delta) const;
 
   struct Impl;
 

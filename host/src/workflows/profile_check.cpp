@@ -103,7 +103,7 @@ void run(RunContext& ctx) {
 
   const int half = static_cast<int>(std::floor(ymax / step + 1e-9));
   const std::size_t n = static_cast<std::size_t>(2 * half + 1);
-  std::vector<double> y_m(n), y_mm(n), roll_mrad(n), dr_mm(n);
+  std::vector<double> y_m(n), y_mm(n), roll_mrad(n), dr_mm(n), dr_table_mm(n);
   std::array<std::vector<double>, 2> radius, yw, yw_prof, yr, zr, angle, gap_um, two;
   std::vector<bool> two_any(n);
   const char* side_name[2] = {"left", "right"};
@@ -121,6 +121,14 @@ void run(RunContext& ctx) {
     roll_mrad[k] = 1e3 * st.roll_rad;
     dr_mm[k] =
         1e3 * (st.contacts[0].contact.rolling_radius_m - st.contacts[1].contact.rolling_radius_m);
+    // The same from the contact table the dynamics reads (by default the elastic contact
+    // point: the pressure centre of the loaded patch, not the rigid minimum-gap point).
+    {
+      geometry::WheelRailContact l, r;
+      g->find(0, y, st.roll_rad, l);
+      g->find(1, y, st.roll_rad, r);
+      dr_table_mm[k] = 1e3 * (l.rolling_radius_m - r.rolling_radius_m);
+    }
     for (std::uint32_t s = 0; s < 2; ++s) {
       const geometry::ContactPoint& c = st.contacts[s];
       radius[s][k] = c.contact.rolling_radius_m;
@@ -141,7 +149,10 @@ void run(RunContext& ctx) {
   ctx.progress.finish();
 
   CsvTable table;
-  table.add("lateral_shift_mm", y_mm).add("roll_mrad", roll_mrad).add("delta_r_mm", dr_mm);
+  table.add("lateral_shift_mm", y_mm)
+      .add("roll_mrad", roll_mrad)
+      .add("delta_r_mm", dr_mm)
+      .add("delta_r_contact_table_mm", dr_table_mm);
   for (std::uint32_t s = 0; s < 2; ++s) {
     const std::string pre = side_name[s];
     table.add(pre + "_rolling_radius_m", radius[s])
@@ -157,19 +168,33 @@ void run(RunContext& ctx) {
 
   // Equivalent conicity, EN 15302 Annex B, with e = half the centred contact spacing.
   const double e = 0.5 * g->contactSpacing(), r0 = g->centredRollingRadius();
-  std::vector<double> dr_m(n);
-  for (std::size_t k = 0; k < n; ++k) dr_m[k] = 1e-3 * dr_mm[k];
+  std::vector<double> dr_m(n), dr_table_m(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    dr_m[k] = 1e-3 * dr_mm[k];
+    dr_table_m[k] = 1e-3 * dr_table_mm[k];
+  }
   const double conicity = geometry::calcEquivalentConicity(y_m, dr_m, amp, e, r0);
-  std::vector<double> amps, cons, waves;
+  const double conicity_table = geometry::calcEquivalentConicity(y_m, dr_table_m, amp, e, r0);
+  auto wavelengthOf = [&](double c) {
+    return std::isfinite(c) && c > 0.0 ? geometry::calcKlingelWavelength(c, e, r0)
+                                       : std::numeric_limits<double>::quiet_NaN();
+  };
+  std::vector<double> amps, cons, waves, cons_table, waves_table;
   for (double a = amp_step; a < ymax - 1e-12; a += amp_step) {
     const double c = geometry::calcEquivalentConicity(y_m, dr_m, a, e, r0);
+    const double ct = geometry::calcEquivalentConicity(y_m, dr_table_m, a, e, r0);
     amps.push_back(1e3 * a);
     cons.push_back(c);
-    waves.push_back(std::isfinite(c) && c > 0.0 ? geometry::calcKlingelWavelength(c, e, r0)
-                                                : std::numeric_limits<double>::quiet_NaN());
+    waves.push_back(wavelengthOf(c));
+    cons_table.push_back(ct);
+    waves_table.push_back(wavelengthOf(ct));
   }
   CsvTable con;
-  con.add("amplitude_mm", amps).add("equivalent_conicity", cons).add("wavelength_m", waves);
+  con.add("amplitude_mm", amps)
+      .add("equivalent_conicity", cons)
+      .add("wavelength_m", waves)
+      .add("equivalent_conicity_contact_table", cons_table)
+      .add("wavelength_contact_table_m", waves_table);
   ctx.results.writeCsv("conicity.csv", con);
 
   // Figure: the left wheel and rail with the contact points, and Δr(y).
@@ -215,8 +240,10 @@ void run(RunContext& ctx) {
                                                          .add("rail_z_mm", czr)
                                                          .add("wheel_y_mm", cyw)
                                                          .add("wheel_z_mm", czw));
-  const std::string f_dr =
-      fig.addData("delta_r", CsvTable().add("lateral_shift_mm", y_mm).add("delta_r_mm", dr_mm));
+  const std::string f_dr = fig.addData("delta_r", CsvTable()
+                                                      .add("lateral_shift_mm", y_mm)
+                                                      .add("delta_r_mm", dr_mm)
+                                                      .add("delta_r_contact_table_mm", dr_table_mm));
   const double y_rail_top = 1e3 * g->getRailOffset(0);
   fig.setScript(
       "set multiplot layout 2,1\n"
@@ -252,9 +279,13 @@ void run(RunContext& ctx) {
       " mm (EN 15302 Annex B)\"\n"
       "set xlabel \"lateral shift of the wheelset (to the left) [mm]\"\n"
       "set ylabel \"Δr = r_{left} − r_{right} [mm]\"\n"
+      "set key top left\n"
       "plot \"" +
       f_dr +
-      "\" using 1:2 with lines lw 2 lc rgb \"black\" notitle\n"
+      "\" using 1:2 with lines lw 2 lc rgb \"black\" title \"rigid contact points\", \\\n"
+      "     \"" +
+      f_dr +
+      "\" using 1:3 with lines lw 1.5 dt 2 lc rgb \"#d62728\" title \"contact table of the dynamics\"\n"
       "unset multiplot\n");
   fig.render(ctx.results);
 
@@ -263,9 +294,12 @@ void run(RunContext& ctx) {
       {"equivalent_conicity", finiteOrNull(conicity)},
       {"conicity_amplitude_mm", 1e3 * amp},
       {"conicity_method", "EN 15302 Annex B: integration of the non-linear kinematic equation"},
-      {"klingel_wavelength_m", finiteOrNull(std::isfinite(conicity) && conicity > 0.0
-                                                ? geometry::calcKlingelWavelength(conicity, e, r0)
-                                                : std::numeric_limits<double>::quiet_NaN())},
+      {"klingel_wavelength_m", finiteOrNull(wavelengthOf(conicity))},
+      {"equivalent_conicity_contact_table", finiteOrNull(conicity_table)},
+      {"klingel_wavelength_contact_table_m", finiteOrNull(wavelengthOf(conicity_table))},
+      {"contact_table_note",
+       "from the contact points the dynamics reads (the elastic contact point by default: the "
+       "pressure centre of the loaded patch), at the rigid kinematic roll"},
       {"centred_rolling_radius_m", r0},
       {"contact_spacing_m", g->contactSpacing()},
       {"delta_r_at_max_shift_mm", dr_mm.back()},

@@ -39,6 +39,8 @@ Json simulationProperties() {
           "track_start_m": {"type": "number", "default": 0, "unit": "m", "description": "track position at t = 0"},
           "allow_flight": {"type": "boolean", "default": false,
                            "description": "let a wheel lift off; otherwise contact loss stops the run (exit 3)"},
+          "contact_shape_from_waviness": {"type": "boolean", "default": true,
+                           "description": "the contact's longitudinal curvatures include the wheel's polar curvature with its OOR and the rail's own curvature -z''; false: the wheel's radius only and a straight rail (the radius-only treatment)"},
           "plugin_call_timeout_s": {"type": "number", "minimum": 0, "maximum": 86400, "default": 60, "unit": "s",
                                     "description": "a plug-in call or an integrator step running longer stops the run (exit 3, finished work kept); 0: no limit"}}})json")},
       {"seed", Json::parse(R"json({"type": "integer", "minimum": 0, "default": 1,
@@ -85,6 +87,7 @@ SimulationCase simulationCaseFrom(const Json& config) {
   c.run.speed_m_s = config["speed_kmh"].get<double>() / 3.6;
   c.run.track_start_m = config["simulation"]["track_start_m"];
   c.run.allow_flight = config["simulation"]["allow_flight"];
+  c.run.contact_shape_from_waviness = config["simulation"]["contact_shape_from_waviness"];
   const Json& tr = config["traction"];
   if (tr["mode"] == "torque") {
     c.run.traction.mode = model::TractionSettings::Mode::Torque;

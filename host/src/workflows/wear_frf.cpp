@@ -6,11 +6,14 @@ contact) (frf_analysis.h): amplitude in metres of wear per passage per metre of
 excitation (dimensionless), phase of the wear against the excitation; the order grows
 where the tendency −cos(ϕ)·|H| is positive. **/
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "core/text.h"
 #include "results/figure.h"
 #include "workflows/frf_analysis.h"
 #include "workflows/registry.h"
+#include "workflows/stability.h"
 #include "workflows/wheelset_probe.h"
 
 namespace polywear {
@@ -91,40 +94,66 @@ Json rounded(const std::vector<double>& v, double per) {
 
 void writeFigures(RunContext& ctx, const std::vector<double>& f, const std::vector<double>& amp,
                   const std::vector<double>& phase, const std::vector<double>& et,
-                  const std::vector<double>& boundaries,
+                  const std::vector<double>& stable, const std::vector<double>& boundaries,
                   const std::vector<frf::SpeedReport>& reports, const std::string& what, double C) {
+  // Stable points make the curves; unstable ones (above the critical speed) are drawn
+  // as crosses of their own and have no tendency.
+  std::vector<double> fs, as, ps, es, fu, au, pu;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (stable[i] > 0.0) {
+      fs.push_back(f[i]);
+      as.push_back(amp[i]);
+      ps.push_back(phase[i]);
+      es.push_back(et[i]);
+    } else {
+      fu.push_back(f[i]);
+      au.push_back(amp[i]);
+      pu.push_back(phase[i]);
+    }
+  }
+  CsvTable t;
+  t.add("frequency_Hz", fs).add("amplitude", as).add("phase_deg", ps).add("tendency", es);
+  CsvTable tu;
+  tu.add("frequency_Hz", fu).add("amplitude", au).add("phase_deg", pu);
+  const std::string unstable_title = gnuplotQuote("unstable running state (left out)");
   // Growing bands: intervals between boundaries where the tendency is positive.
   std::string bands;
-  {
-    std::vector<double> edges = {f.front()};
+  if (!fs.empty()) {
+    std::vector<double> edges = {fs.front()};
     for (double b : boundaries) edges.push_back(b);
-    edges.push_back(f.back());
+    edges.push_back(fs.back());
     int obj = 1;
     for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
-      const auto t = frf::interpolateTendency(f, et, 0.5 * (edges[i] + edges[i + 1]));
-      if (t && *t > 0.0)
+      const auto mid = frf::interpolateTendency(fs, es, 0.5 * (edges[i] + edges[i + 1]));
+      if (mid && *mid > 0.0)
         bands += "set object " + std::to_string(obj++) + " rect from " + formatNumber(edges[i]) +
                  ", graph 0 to " + formatNumber(edges[i + 1]) +
                  ", graph 1 fc rgb \"#ffd8d8\" fs solid noborder behind\n";
     }
   }
-  CsvTable t;
-  t.add("frequency_Hz", f).add("amplitude", amp).add("phase_deg", phase).add("tendency", et);
   {
     Figure fig("wear_frf", 1100, 800);
     const std::string file = fig.addData("curve", t);
+    const std::string ufile = fu.empty() ? std::string() : fig.addData("unstable", tu);
+    auto unstablePlot = [&](int col) {
+      return ufile.empty() ? std::string()
+                           : ", " + gnuplotQuote(ufile) + " using 1:" + std::to_string(col) +
+                                 " with points pt 2 ps 1.2 lc rgb \"#d62728\" title " +
+                                 unstable_title;
+    };
     fig.setScript(
         "set multiplot layout 2,1\n" + bands + "set title " +
         gnuplotQuote("Instantaneous-wear FRF, " + what + " (shaded: growing)") +
         "\nset xlabel \"frequency [Hz]\"\nset ylabel \"|H| [m wear per passage / m excitation]\"\n"
         "set logscale y\nset grid\nplot " +
-        gnuplotQuote(file) +
-        " using 1:2 with linespoints pt 7 ps 0.4 lw 1.5 notitle\nunset logscale y\n"
+        gnuplotQuote(file) + " using 1:2 with linespoints pt 7 ps 0.4 lw 1.5 notitle" +
+        unstablePlot(2) +
+        "\nunset logscale y\n"
         "set ylabel \"phase of wear against excitation [deg]\"\nset yrange [-180:180]\nset ytics "
         "90\n"
         "set title \"Phase (growing where 90 < |phase| <= 180)\"\nplot " +
-        gnuplotQuote(file) +
-        " using 1:3 with linespoints pt 7 ps 0.4 lw 1.5 notitle\nunset multiplot\n");
+        gnuplotQuote(file) + " using 1:3 with linespoints pt 7 ps 0.4 lw 1.5 notitle" +
+        unstablePlot(3) + "\nunset multiplot\n");
     fig.render(ctx.results);
   }
   {
@@ -132,6 +161,12 @@ void writeFigures(RunContext& ctx, const std::vector<double>& f, const std::vect
     const std::string file = fig.addData("curve", t);
     std::string plot = "plot " + gnuplotQuote(file) +
                        " using 1:4 with lines lw 2 lc rgb \"black\" title \"tendency\"";
+    if (!fu.empty()) {
+      CsvTable marks;
+      marks.add("frequency_Hz", fu).add("zero", std::vector<double>(fu.size(), 0.0));
+      plot += ", " + gnuplotQuote(fig.addData("unstable", marks)) +
+              " using 1:2 with points pt 2 ps 1.2 lc rgb \"#d62728\" title " + unstable_title;
+    }
     std::string labels;
     int label = 1;
     const char* colours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
@@ -224,20 +259,63 @@ void run(RunContext& ctx) {
     points = frf::calcMultiOrderFrf(ms, probe, runner);
   }
 
-  std::vector<double> f, amp, phase, speed_kmh, order, re, im;
-  std::vector<frf::Complex> h;
-  for (const frf::FrfPoint& p : points) {
+  // Stability of the running state at each point's speed (stability.h): above the
+  // critical speed there is no steady running state to measure a transfer about. Such a
+  // point is reported and drawn apart, and left out of the tendency and its boundaries.
+  std::vector<double> growth;
+  {
+    std::vector<std::pair<double, double>> seen;  // speed, growth rate
+    for (const frf::FrfPoint& p : points) {
+      double g = 0.0;
+      bool found = false;
+      for (const auto& [v, gv] : seen)
+        if (v == p.speed_m_s) {
+          g = gv;
+          found = true;
+        }
+      if (!found) {
+        g = calcRunningGrowthRate(c, ctx.plugins, p.speed_m_s);
+        seen.push_back({p.speed_m_s, g});
+      }
+      growth.push_back(g);
+    }
+  }
+  std::vector<double> f, amp, phase, speed_kmh, order, re, im, stable_flag;
+  std::vector<double> f_stable;
+  std::vector<frf::Complex> h_stable;
+  Json unstable_points = Json::array();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const frf::FrfPoint& p = points[i];
     f.push_back(p.frequency_Hz);
-    h.push_back(p.transfer[0]);
     amp.push_back(frf::amplitudeOf(p.transfer[0]));
     phase.push_back(frf::phaseDegOf(p.transfer[0]));
     speed_kmh.push_back(p.speed_m_s * 3.6);
     order.push_back(p.order);
     re.push_back(p.transfer[0].real());
     im.push_back(p.transfer[0].imag());
+    const bool stable = growth[i] <= kUnstableGrowthRate_1_per_s;
+    stable_flag.push_back(stable ? 1.0 : 0.0);
+    if (stable) {
+      f_stable.push_back(p.frequency_Hz);
+      h_stable.push_back(p.transfer[0]);
+    } else {
+      unstable_points.push_back({{"frequency_Hz", p.frequency_Hz},
+                                 {"speed_kmh", p.speed_m_s * 3.6},
+                                 {"order", p.order},
+                                 {"growth_rate_1_per_s", growth[i]}});
+    }
   }
-  const std::vector<double> et = frf::calcTendency(h);
-  const std::vector<double> boundaries = frf::findBoundaryFrequencies(f, et);
+  // The tendency over the stable points, NaN at the others.
+  const std::vector<double> et_stable = frf::calcTendency(h_stable);
+  std::vector<double> et(points.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0, k = 0; i < points.size(); ++i)
+    if (stable_flag[i] > 0.0) et[i] = et_stable[k++];
+  const std::vector<double> boundaries = frf::findBoundaryFrequencies(f_stable, et_stable);
+  // The wheelset's linear critical speed, scanned up to twice the fastest point.
+  double v_top = 0.0;
+  for (const frf::FrfPoint& p : points) v_top = std::max(v_top, p.speed_m_s);
+  const std::optional<double> v_critical =
+      calcCriticalSpeed(c, ctx.plugins, 5.0 / 3.6, 2.0 * v_top);
 
   CsvTable table;
   table.add("frequency_Hz", f)
@@ -247,7 +325,9 @@ void run(RunContext& ctx) {
       .add("phase_deg", phase)
       .add("tendency", et)
       .add("transfer_real", re)
-      .add("transfer_imag", im);
+      .add("transfer_imag", im)
+      .add("stable", stable_flag)
+      .add("running_growth_rate_1_per_s", growth);
   ctx.results.writeCsv("wear_frf.csv", table);
 
   Json speeds = Json::array();
@@ -255,7 +335,8 @@ void run(RunContext& ctx) {
   std::vector<double> r_speed, r_order, r_freq, r_et, r_grow;
   for (const Json& v : s["report_speeds_kmh"]) {
     const double V = v.get<double>() / 3.6;
-    const frf::SpeedReport r = frf::calcSpeedReport(f, et, V, C, s["report_max_order"].get<int>());
+    const frf::SpeedReport r =
+        frf::calcSpeedReport(f_stable, et_stable, V, C, s["report_max_order"].get<int>());
     reports.push_back(r);
     speeds.push_back(
         {{"speed_kmh", v},
@@ -287,7 +368,8 @@ void run(RunContext& ctx) {
            ? ", order " + s["order"].dump() + " swept in speed"
            : ", orders " + s["first_order"].dump() + "–" + s["last_order"].dump() + " at " +
                  formatNumber(c.speed_m_s() * 3.6) + " km/h");
-  if (f.size() >= 2) writeFigures(ctx, f, amp, phase, et, boundaries, reports, what, C);
+  if (f.size() >= 2)
+    writeFigures(ctx, f, amp, phase, et, stable_flag, boundaries, reports, what, C);
 
   Json summary = {
       {"type", "wear_frf"},
@@ -303,7 +385,20 @@ void run(RunContext& ctx) {
       {"phase_deg", phase},
       {"tendency", et},
       {"boundary_frequencies_Hz", rounded(boundaries, 100.0)},
-      {"speeds", speeds}};
+      {"speeds", speeds},
+      {"stable", [&] {
+         Json j = Json::array();
+         for (double v : stable_flag) j.push_back(v > 0.0);
+         return j;
+       }()},
+      {"running_growth_rate_1_per_s", growth},
+      {"unstable_points", unstable_points},
+      {"critical_speed_kmh", v_critical ? Json(*v_critical * 3.6) : Json(nullptr)},
+      {"critical_speed_scanned_to_kmh", 2.0 * v_top * 3.6},
+      {"stability_note",
+       "growth rate of the running state linearised at each point's speed on a perfect track; a "
+       "point with a growth rate above 1e-3 1/s is unstable and left out of tendency and "
+       "boundaries"}};
   ctx.results.writeJson("summary.json", summary);
 }
 

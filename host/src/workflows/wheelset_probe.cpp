@@ -41,6 +41,12 @@ double valueOf(ProbeQuantity q, const model::ContactRecord& r, WearEvaluator& we
       return r.output.c22;
     case ProbeQuantity::C23:
       return r.output.c23;
+    case ProbeQuantity::ForceLongitudinal:
+      return r.output.force_longitudinal_N;
+    case ProbeQuantity::ForceLateral:
+      return r.output.force_lateral_N;
+    case ProbeQuantity::ContactPointShift:
+      return r.contact_point_shift_m;
   }
   return 0.0;
 }
@@ -72,6 +78,12 @@ ProbeQuantityInfo probeQuantityInfo(ProbeQuantity q) {
       return {"c22", "-", "Kalker C22"};
     case ProbeQuantity::C23:
       return {"c23", "-", "Kalker C23"};
+    case ProbeQuantity::ForceLongitudinal:
+      return {"creep_force_longitudinal", "N", "longitudinal creep force Fx"};
+    case ProbeQuantity::ForceLateral:
+      return {"creep_force_lateral", "N", "lateral creep force Fy"};
+    case ProbeQuantity::ContactPointShift:
+      return {"contact_point_shift", "m", "contact point ahead of the axle"};
   }
   return {"", "", ""};
 }

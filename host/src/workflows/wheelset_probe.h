@@ -29,7 +29,10 @@ enum class ProbeQuantity {
   SemiAxisB,
   C11,
   C22,
-  C23
+  C23,
+  ForceLongitudinal,
+  ForceLateral,
+  ContactPointShift
 };
 struct ProbeQuantityInfo {
   const char* name;  ///< column stem: "normal_force", "creepage_spin"

@@ -6,3 +6,9 @@ set_target_properties(model_fixture_contact PROPERTIES PREFIX "" OUTPUT_NAME "fi
 polywear_test(test_model LABELS verification SOURCES test_wheelset_system.cpp TIMEOUT 900
   DEPENDS model_fixture_contact)
 target_compile_definitions(test_model PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
+
+# Textbook cases of the wheel–rail kinematics (constant skew and slope, OOR curvature,
+# Klingel, linear critical speed): simulations of seconds each, hence `heavy`.
+polywear_test(test_kinematics LABELS verification heavy SOURCES test_kinematics.cpp TIMEOUT 900)
+add_dependencies(test_kinematics model_fixture_contact)
+target_compile_definitions(test_kinematics PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")

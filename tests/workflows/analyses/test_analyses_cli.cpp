@@ -173,21 +173,38 @@ TEST_F(Analyses, ContactPhaseWritesEveryResponse) {
                      2);
   ASSERT_TRUE(s.is_object());
   for (const char* ch : {"oor", "rail"})
-    for (const char* q : {"wear_depth", "normal_force", "creepage_longitudinal", "creepage_lateral",
-                          "creepage_spin", "semi_axis_a", "semi_axis_b", "c11", "c22", "c23"}) {
-      ASSERT_TRUE(s[ch][q].is_object()) << ch << " " << q;
-      EXPECT_EQ(s[ch][q]["amplitude"].size(), 2u);
-    }
+    for (const char* w : {"left", "right"})
+      for (const char* q :
+           {"wear_depth", "normal_force", "creepage_longitudinal", "creepage_lateral",
+            "creepage_spin", "semi_axis_a", "semi_axis_b", "c11", "c22", "c23",
+            "creep_force_longitudinal", "creep_force_lateral", "contact_point_shift"}) {
+        ASSERT_TRUE(s[ch][w][q].is_object()) << ch << " " << w << " " << q;
+        EXPECT_EQ(s[ch][w][q]["amplitude"].size(), 2u);
+      }
   // Two masses (wheelset m_w above the contact, sleeper m_s on the ballast k_b below) with
   // a displacement u imposed between them: N = u / (1/(k_b − ω² m_s) − 1/(ω² m_w)). Below
   // the P2 frequency √(k_b/(m_w + m_s))/2π ≈ 56-59 Hz (and above the 6 Hz suspension mode)
   // the wheelset's inertia rules and N is in anti-phase with the bump; above it, in phase.
   // The ballast damping turns the phase by ~10° at 100 Hz: 45° is a loose bound on both.
+  for (const char* ch : {"oor", "rail"})
+    for (const char* w : {"left", "right"}) {
+      EXPECT_GT(std::abs(s[ch][w]["normal_force"]["phase_deg"][0].get<double>()), 135.0)
+          << ch << " " << w << " at 40 Hz";
+      EXPECT_LT(std::abs(s[ch][w]["normal_force"]["phase_deg"][1].get<double>()), 45.0)
+          << ch << " " << w << " at 100 Hz";
+    }
+  // A symmetric excitation: the normal force is the same on both wheels; the spin
+  // creepage of a wheel with a contact angle changes sign between the wheels (mirror
+  // image), which a mean of the two would cancel.
   for (const char* ch : {"oor", "rail"}) {
-    EXPECT_GT(std::abs(s[ch]["normal_force"]["phase_deg"][0].get<double>()), 135.0)
-        << ch << " at 40 Hz";
-    EXPECT_LT(std::abs(s[ch]["normal_force"]["phase_deg"][1].get<double>()), 45.0)
-        << ch << " at 100 Hz";
+    const Json& l = s[ch]["left"];
+    const Json& r = s[ch]["right"];
+    EXPECT_NEAR(l["normal_force"]["amplitude"][0].get<double>(),
+                r["normal_force"]["amplitude"][0].get<double>(),
+                1e-6 * l["normal_force"]["amplitude"][0].get<double>());
+    EXPECT_NEAR(l["creepage_spin"]["amplitude"][0].get<double>(),
+                r["creepage_spin"]["amplitude"][0].get<double>(),
+                1e-3 * l["creepage_spin"]["amplitude"][0].get<double>() + 1e-12);
   }
   expectFigure("cp", "contact_phase_amplitude");
   expectFigure("cp", "contact_phase_phase");

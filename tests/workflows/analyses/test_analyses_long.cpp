@@ -33,7 +33,10 @@ TEST_P(AnalysesLong, RunsAndWritesItsSummaryAndFigures) {
     figures = {"linearity"};
   } else if (type == "contact_phase") {
     keys = {"frequency_Hz", "oor", "rail"};
-    figures = {"contact_phase_amplitude", "contact_phase_phase"};
+    if (s["mode"] == "at_speed")
+      figures = {"contact_phase_at_speed"};
+    else
+      figures = {"contact_phase_amplitude", "contact_phase_phase"};
   }
   ASSERT_FALSE(keys.empty()) << type;
   for (const std::string& k : keys) EXPECT_TRUE(s.contains(k)) << k;
@@ -52,7 +55,8 @@ INSTANTIATE_TEST_SUITE_P(ExperimentFiles, AnalysesLong,
                                            "wear_frf_multi_order_120kmh",
                                            "convergence_rail_c_over_5p3", "convergence_fra_class5",
                                            "linearity_measured_oor_white_noise",
-                                           "contact_phase_order5"));
+                                           "contact_phase_order5",
+                                           "contact_phase_order18_120kmh"));
 
 }  // namespace
 }  // namespace polywear
