@@ -67,7 +67,9 @@ run_sanitize() {
   echo "setup: sanitizer build in $SAN_DIR (AddressSanitizer + UndefinedBehaviorSanitizer, clang)"
   build_sanitize || return $?
   echo "setup: the test suite under the sanitizers, and the fuzz smoke run"
-  ctest --test-dir "$SAN_DIR" --label-exclude long --output-on-failure --parallel "$JOBS" || return $?
+  # The heavy physics runs (label heavy: seconds of simulation each in Release) are
+  # left to the Release stage; every unit, ABI, reliability and fuzz test runs here.
+  ctest --test-dir "$SAN_DIR" --label-exclude "long|heavy" --output-on-failure --parallel "$JOBS" || return $?
 }
 
 run_fuzz() {

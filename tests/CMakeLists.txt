@@ -28,7 +28,13 @@ function(polywear_test name)
     set(T_TIMEOUT 300)
   endif()
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+    TEST_LIST ${name}_TESTS PROPERTIES TIMEOUT ${T_TIMEOUT})
+  # The labels are set once the tests are discovered (a list of labels does not survive
+  # the discovery script's own PROPERTIES): a file CTest includes after the discovered list.
+  set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${label_file}
+    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
 # Every folder below tests/ with a CMakeLists.txt adds its own tests.
