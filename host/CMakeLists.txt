@@ -33,10 +33,31 @@ add_custom_command(OUTPUT ${POLYWEAR_EMBED_HEADER}
   DEPENDS ${POLYWEAR_DEFAULT_EXPERIMENT} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding the default experiment")
 
+# --- the results report's page: its script, styles and chart library, embedded so that
+# an installed polywear writes self-contained pages (results/report.h) ------------------
+set(POLYWEAR_REPORT_HEADERS)
+foreach(asset
+    "third_party/echarts/echarts.min.js|report_echarts.h|kReportEchartsJs"
+    "src/results/report_assets/report.js|report_js.h|kReportJs"
+    "src/results/report_assets/report.css|report_css.h|kReportCss")
+  string(REPLACE "|" ";" parts "${asset}")
+  list(GET parts 0 input)
+  list(GET parts 1 header)
+  list(GET parts 2 symbol)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/${header}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/${input}
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/${header} -DSYMBOL=${symbol}
+            -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${input} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    COMMENT "Embedding ${input}")
+  list(APPEND POLYWEAR_REPORT_HEADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/${header})
+endforeach()
+
 # --- core library: everything of the program but main() ----------------------------
 file(GLOB_RECURSE POLYWEAR_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER POLYWEAR_CORE_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
-add_library(polywear_core STATIC ${POLYWEAR_CORE_SOURCES} ${POLYWEAR_EMBED_HEADER})
+add_library(polywear_core STATIC ${POLYWEAR_CORE_SOURCES} ${POLYWEAR_EMBED_HEADER}
+  ${POLYWEAR_REPORT_HEADERS})
 target_include_directories(polywear_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
                                          PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(polywear_core PUBLIC polywear_plugin_api polywear_mechanics

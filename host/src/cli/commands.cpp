@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli/plugins_command.h"
+#include "cli/report_command.h"
 #include "core/paths.h"
 #include "results/figure.h"
 #include "workflows/experiment.h"
@@ -98,6 +99,8 @@ std::vector<Command> makeCommands(CLI::App& app, GlobalOptions& global) {
                           std::error_code ec;
                           if (fs::exists(out / "figures", ec) && !fs::is_empty(out / "figures", ec))
                             std::cout << "figures: " << (out / "figures").string() << "\n";
+                          if (fs::exists(out / "index.html", ec))
+                            std::cout << "report: " << (out / "index.html").string() << "\n";
                           return kExitOk;
                         }});
   }
@@ -148,6 +151,9 @@ std::vector<Command> makeCommands(CLI::App& app, GlobalOptions& global) {
 
   // contact --------------------------------------------------------------------------
   addContactCommand(app, global, commands);
+
+  // report, compare -----------------------------------------------------------------
+  addReportCommands(app, global, commands);
 
   // plot -----------------------------------------------------------------------------
   {

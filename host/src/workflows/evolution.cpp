@@ -21,6 +21,7 @@ iteration in progress and `--resume` continues it bit for bit. **/
 #include "core/parallel.h"
 #include "core/text.h"
 #include "results/plots.h"
+#include "results/report.h"
 #include "workflows/registry.h"
 #include "workflows/simulation_case.h"
 #include "workflows/wear_evaluator.h"
@@ -201,7 +202,10 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
   for (const IterationState& s : history) wall += s.wall_s;
   summary["wall_time_s"] = wall;
   ctx.results.writeJson("summary.json", summary);
-  if (!figures) return;
+  if (!figures) {
+    writeReportOrWarn(ctx.results);  // a running or killed run shows how far it got
+    return;
+  }
 
   // Roughness level per order, one curve per iteration, one panel per wheel.
   {
@@ -362,7 +366,7 @@ void run(RunContext& ctx) {
   const double revs_per_iteration = settle * segments + revolutions;
   ctx.progress.start("evolution", iterations * revs_per_iteration);
   auto done_before = [&](int i) { return (i - 1) * revs_per_iteration; };
-  Json status = {{"status", "running"}, {"contact_loss", nullptr}};
+  Json status = {{"status", "running"}, {"contact_loss", nullptr}, {"circumference_m", C}};
   writeResults(ctx, history, max_order, status, false);
 
   const double oor_limit_um = e["max_oor_peak_to_peak_um"];

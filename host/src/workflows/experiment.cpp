@@ -11,6 +11,7 @@
 #include "default_experiment.h"
 #include "model/watchdog.h"
 #include "polywear/version.h"
+#include "results/report.h"
 
 namespace polywear {
 namespace fs = std::filesystem;
@@ -181,7 +182,31 @@ fs::path runExperiment(const Experiment& ex, const PluginHost& plugins, const Ru
     timeout = &ex.config["simulation"]["plugin_call_timeout_s"];
   watchdog::configure(timeout ? timeout->get<double>() : 0.0, results.root().string());
   RunContext ctx{ex.config, plugins, results, options, progress};
-  ex.type->run(ctx);
+  // run_status.json and index.html say how far the run got, also when it fails; the
+  // report never fails the run.
+  RunStatus status{"running", "", timestamp("%Y-%m-%dT%H:%M:%S%z"), -1};
+  writeRunStatus(results, status);
+  writeReportOrWarn(results);
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto finish = [&](const std::string& state, const std::string& error) {
+    status.status = state;
+    status.error = error;
+    status.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    try {
+      writeRunStatus(results, status);
+    } catch (const std::exception& e) {
+      std::cerr << "polywear: warning: run_status.json was not written: " << e.what() << "\n";
+    }
+    writeReportOrWarn(results);
+  };
+  try {
+    ex.type->run(ctx);
+  } catch (const std::exception& e) {
+    finish("failed", e.what());
+    throw;
+  }
+  finish("done", "");
   return results.root();
 }
 
