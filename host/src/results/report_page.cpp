@@ -270,23 +270,36 @@ std::string formatShort(double v, int significant) {
   if (v == 0.0) return "0";
   const double a = std::abs(v);
   char buf[64];
+  std::string s;
   if (a >= 1e-3 && a < 1e6) {
-    if (v == std::round(v) && a < 1e6) {
+    if (v == std::round(v)) {
       std::snprintf(buf, sizeof buf, "%.0f", v);
       return buf;
     }
+    // A value that rounds to a whole number it is not (a growth ratio of 1.00001) gets
+    // the digits that tell it apart.
     const int leading = static_cast<int>(std::floor(std::log10(a)));
-    const int decimals = std::max(0, significant - 1 - leading);
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    std::string s = buf;
-    if (s.find('.') != std::string::npos) {
-      while (!s.empty() && s.back() == '0') s.pop_back();
-      if (!s.empty() && s.back() == '.') s.pop_back();
+    for (int digits = significant; digits <= 10; ++digits) {
+      std::snprintf(buf, sizeof buf, "%.*f", std::max(0, digits - 1 - leading), v);
+      s = buf;
+      if (s.find('.') != std::string::npos) {
+        while (!s.empty() && s.back() == '0') s.pop_back();
+        if (!s.empty() && s.back() == '.') s.pop_back();
+      }
+      if (s.find('.') != std::string::npos) break;
     }
     return s;
   }
   std::snprintf(buf, sizeof buf, "%.*e", significant - 1, v);
-  return buf;
+  s = buf;
+  // 1.000e-05 reads as 1e-05.
+  const std::size_t e = s.find('e');
+  std::string mantissa = s.substr(0, e);
+  if (mantissa.find('.') != std::string::npos) {
+    while (mantissa.back() == '0') mantissa.pop_back();
+    if (mantissa.back() == '.') mantissa.pop_back();
+  }
+  return mantissa + s.substr(e);
 }
 
 Cell textCell(const std::string& text) {
@@ -308,10 +321,19 @@ Cell summaryCell(const ReportFolder& folder, const std::string& pointer, const s
   } else if (v->is_null()) {
     c.text = "none";
   } else if (v->is_array()) {
+    // A list of numbers "1, 2, 3"; a list of ranges "-10, -9.5; 9.5, 10".
+    auto item = [](const Json& e) {
+      return e.is_number() ? formatShort(e.get<double>()) : scalarText(e);
+    };
     std::string s;
     for (std::size_t i = 0; i < v->size(); ++i) {
       const Json& e = (*v)[i];
-      s += (i ? ", " : "") + (e.is_number() ? formatShort(e.get<double>()) : scalarText(e));
+      if (e.is_array()) {
+        s += i ? "; " : "";
+        for (std::size_t k = 0; k < e.size(); ++k) s += (k ? ", " : "") + item(e[k]);
+      } else {
+        s += (i ? ", " : "") + item(e);
+      }
     }
     c.text = v->empty() ? "none" : s + (unit.empty() ? "" : " " + unit);
   } else {
@@ -413,7 +435,13 @@ std::string ReportPage::render(const std::string& footer) const {
       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
       "script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src 'self' file: data: blob:; "
       "base-uri 'none'; form-action 'none'\">\n<title>" +
-      escapeHtml(title_) + "</title>\n<style>\n" + kReportCss + "</style>\n</head>\n<body>\n";
+      escapeHtml(title_) + "</title>\n<style>\n" + kReportCss +
+      "</style>\n"
+      // Listens before anything loads, so that a blocked request of the page is seen.
+      "<script>window.polywearBlocked = [];\n"
+      "document.addEventListener('securitypolicyviolation', function (e) {\n"
+      "  window.polywearBlocked.push(e.blockedURI + ' (' + e.violatedDirective + ')');\n"
+      "});</script>\n</head>\n<body>\n";
   out += "<header class=\"top\"><div class=\"kind\">" + escapeHtml(kind_) + "</div><h1>" +
          escapeHtml(title_) + "</h1>" + header_ + "</header>\n<main>" + w + body_ +
          "</main>\n<footer>" + footer + "</footer>\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "core/text.h"
@@ -32,6 +33,15 @@ double resolvedNumber(const ReportFolder& f, const std::string& pointer) {
   const Json::json_pointer p(pointer);
   return f.resolved.contains(p) && f.resolved.at(p).is_number() ? f.resolved.at(p).get<double>()
                                                                 : NAN;
+}
+
+/** A change in dB, to the hundredth: finer is below what the levels mean. **/
+Cell decibelChange(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.2f", v);
+  Cell c = numberCell(v);
+  c.text = std::isfinite(v) ? buf : "n/a";
+  return c;
 }
 
 std::string str(int i) {
@@ -194,7 +204,9 @@ std::vector<KeyNumber> evolutionKeyNumbers(const ReportFolder& f) {
       if (best) {
         k.push_back(
             {wheel + ": fastest-growing order", summaryCell(f, "/orders/" + str(best->column))});
-        k.push_back({wheel + ": its growth since iteration 0", numberCell(best->change(w), "dB")});
+        Cell g = decibelChange(best->change(w));
+        g.text += " dB";
+        k.push_back({wheel + ": its growth since iteration 0", g});
       }
     }
   }
@@ -366,7 +378,7 @@ void evolutionSection(SectionContext& ctx) {
         row.push_back(summaryCell(f, std::string("/") + kWheels[w] + "/level_dB/0/" + col));
         row.push_back(
             summaryCell(f, std::string("/") + kWheels[w] + "/level_dB/" + last + "/" + col));
-        row.push_back(numberCell(c.change(w)));
+        row.push_back(decibelChange(c.change(w)));
       }
       Cell t = textCell(trend);
       t.css = "trend";
@@ -518,7 +530,8 @@ void wearFrfSection(SectionContext& ctx) {
                    "small");
     ctx.page.chart(
         frfChart("Phase of the wear against the excitation (growing where 90 < |phase| ≤ 180)",
-                 {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}}, phase, true),
+                 {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}, {"interval", 90}}, phase,
+                 true),
         "small");
     // The tendency with the orders at each reported speed.
     Json tendency = Json::array();
@@ -551,9 +564,10 @@ void wearFrfSection(SectionContext& ctx) {
       ctx.page.note("The orders at the reported speeds are not marked: " +
                     (o ? std::string("orders_at_speeds.csv lacks its columns") : why) + ".");
     }
-    Json spec = linesSpec(
-        "Evolution tendency −cos(ϕ)|H|, normalised (> 0: the order grows)", axis("frequency [Hz]"),
-        {{"label", "tendency"}, {"min", -1.1}, {"max", 1.1}}, withUnstable(tendency, et));
+    Json spec = linesSpec("Evolution tendency −cos(ϕ)|H|, normalised (> 0: the order grows)",
+                          axis("frequency [Hz]"),
+                          {{"label", "tendency"}, {"min", -1}, {"max", 1}, {"interval", 0.5}},
+                          withUnstable(tendency, et));
     spec["tooltip"] = Json::array({{{"label", "frequency"}, {"from", "x"}, {"unit", "Hz"}},
                                    {{"label", "order"}, {"from", "order"}},
                                    {{"label", "tendency"}, {"from", "y"}}});
@@ -643,9 +657,10 @@ void wearFrfOverlay(const std::vector<ComparedRun>& runs, ReportPage& page) {
   page.chart(spec);
   page.beginRow();
   page.chart(linesSpec("|H|", axis("frequency [Hz]"), axis("|H| [-]", true), a), "small");
-  page.chart(linesSpec("Phase", axis("frequency [Hz]"),
-                       {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}}, p),
-             "small");
+  page.chart(
+      linesSpec("Phase", axis("frequency [Hz]"),
+                {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}, {"interval", 90}}, p),
+      "small");
   page.endRow();
   page.endSection();
 }
@@ -810,11 +825,12 @@ void growthRatioSection(SectionContext& ctx) {
   ctx.figure("growth_ratio_map", "Growth map (gnuplot)");
   const std::optional<CsvData> c = f.csv("growth_ratio_curve.csv", &why);
   if (c && c->has("phase_deg") && c->has("growth_change_ppm")) {
-    Json spec = linesSpec("Growth ratio at B/A = " + formatShort(numberAt(f, "/curve_ratio")),
-                          {{"label", "phase of wear against OOR [deg]"}, {"min", 0}, {"max", 360}},
-                          axis("G − 1 [ppm]"),
-                          Json::array({series("G − 1", c->numbers("phase_deg"),
-                                              c->numbers("growth_change_ppm"), "line")}));
+    Json spec = linesSpec(
+        "Growth ratio at B/A = " + formatShort(numberAt(f, "/curve_ratio")),
+        {{"label", "phase of wear against OOR [deg]"}, {"min", 0}, {"max", 360}, {"interval", 45}},
+        axis("G − 1 [ppm]"),
+        Json::array(
+            {series("G − 1", c->numbers("phase_deg"), c->numbers("growth_change_ppm"), "line")}));
     spec["bands"] = Json::array({{90, 270}});
     spec["band_label"] = "growing (cos ϕ < 0)";
     spec["y_zero_line"] = true;
@@ -1025,8 +1041,9 @@ void contactPhaseSection(SectionContext& ctx) {
                  numbersAt(f, p + "/amplitude")));
     }
     const std::string what = std::string(channel) == "oor" ? "wheel OOR" : "rail irregularity";
-    Json ps = linesSpec("Phase of each response against the " + what, axis("frequency [Hz]"),
-                        {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}}, phase);
+    Json ps =
+        linesSpec("Phase of each response against the " + what, axis("frequency [Hz]"),
+                  {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}, {"interval", 90}}, phase);
     ps["toggle_group"] = std::string("responses to the ") + what;
     ctx.page.chart(ps);
     Json as = linesSpec("Amplitude of each response per m of " + what, axis("frequency [Hz]"),
@@ -1049,7 +1066,8 @@ void contactPhaseOverlay(const std::vector<ComparedRun>& runs, ReportPage& page)
         all.push_back(series(r.label + " (" + channel + ")", numbersAt(*r.folder, "/frequency_Hz"),
                              numbersAt(*r.folder, std::string("/") + channel + "/wear/phase_deg")));
   page.chart(linesSpec("Phase of the wear against the excitation", axis("frequency [Hz]"),
-                       {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}}, all));
+                       {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}, {"interval", 90}},
+                       all));
   page.endSection();
 }
 

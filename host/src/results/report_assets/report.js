@@ -15,6 +15,13 @@
   var root = document.documentElement;
 
   function publish() {
+    // Every resource the page loaded, as the browser saw it: all must be files beside
+    // the page or inline data.
+    if (window.performance && performance.getEntriesByType) {
+      check.resources = performance.getEntriesByType('resource').map(function (r) {
+        return r.name;
+      });
+    }
     root.setAttribute('data-report-check', JSON.stringify(check));
     if (!finished && pending === 0) {
       finished = true;
@@ -25,10 +32,10 @@
     check.errors.push(String(e.message || e));
     publish();
   });
-  document.addEventListener('securitypolicyviolation', function (e) {
-    check.blocked.push(e.blockedURI + ' (' + e.violatedDirective + ')');
-    publish();
-  });
+  // The list of requests the page's policy blocked, kept from the start by the script in
+  // <head>.
+  if (window.polywearBlocked) check.blocked = window.polywearBlocked;
+  document.addEventListener('securitypolicyviolation', function () { publish(); });
 
   // --- number formatting: what the tooltips show ------------------------------------
   function fmt(v, digits) {
@@ -53,7 +60,13 @@
               splitLine: {show: true, lineStyle: {color: '#eee'}}};
     if (a && a.min !== undefined && a.min !== null) ax.min = a.min;
     if (a && a.max !== undefined && a.max !== null) ax.max = a.max;
-    if (a && a.integer) ax.minInterval = 1;
+    if (a && a.interval) ax.interval = a.interval;
+    if (a && a.integer) {
+      ax.minInterval = 1;
+      // The padding beyond the last order is not an order.
+      ax.axisLabel = {showMaxLabel: false, showMinLabel: false};
+    }
+    ax.axisLine = {onZero: false};
     if (ax.type === 'log') {
       ax.axisLabel = {formatter: function (v) { return fmt(v, 2); }};
     }
