@@ -26,6 +26,7 @@ PACKAGES=(
   libsimbody-dev libboost-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  chromium
   libopenmpi-dev openmpi-bin
   clang libclang-rt-dev llvm
 )

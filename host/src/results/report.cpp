@@ -217,7 +217,18 @@ std::string footerHtml() {
 void keyNumbersTable(const std::vector<KeyNumber>& k, ReportPage& page) {
   std::vector<std::vector<Cell>> rows;
   for (const KeyNumber& n : k) rows.push_back({report::textCell(n.label), n.cell});
-  page.table({"quantity", "value"}, rows, "From summary.json");
+  // A long list reads better in two columns than as one tall table.
+  if (rows.size() <= 8) {
+    page.table({"quantity", "value"}, rows, "From summary.json");
+    return;
+  }
+  const std::size_t half = (rows.size() + 1) / 2;
+  page.html("<div class=\"key-columns\">");
+  page.table({"quantity", "value"}, {rows.begin(), rows.begin() + static_cast<long>(half)},
+             "From summary.json");
+  page.table({"quantity", "value"}, {rows.begin() + static_cast<long>(half), rows.end()},
+             "(continued)");
+  page.html("</div>");
 }
 
 }  // namespace

@@ -314,7 +314,7 @@ void evolutionSection(SectionContext& ctx) {
                   " iterations (evenly spaced, the first and the last included); every one is in "
                   "oor_orders.csv.");
   Json initial = Json::array();
-  for (std::size_t idx : thinned(shown.size(), 8))
+  for (std::size_t idx : thinned(shown.size(), 12))
     initial.push_back("iteration " + str(shown[idx]));
   Json tooltip = Json::array({{{"label", "order"}, {"from", "x"}}});
   if (with_frequency)
@@ -338,6 +338,7 @@ void evolutionSection(SectionContext& ctx) {
     spec["tooltip"] = tooltip;
     spec["toggle_group"] = "iterations";
     spec["initial"] = initial;
+    spec["gradient"] = true;  // early iterations dark, late ones bright
     ctx.page.chart(spec);
   }
   ctx.figure("roughness_levels", "OOR roughness level per order and iteration (gnuplot)");

@@ -1,4 +1,5 @@
-// Every experiment file in models/experiments/ runs as shipped and writes its summary.
+// Every experiment file in models/experiments/ runs as shipped and writes its summary
+// and its report.
 // Minutes to hours: label `long` (ctest -L long).
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@ TEST(ExperimentFiles, EachRunsAndWritesItsSummary) {
     if (r.exit_status != 0) continue;
     const Json s = readJsonFile(dir / "out" / "summary.json");
     EXPECT_EQ(s["type"], readJsonFile(f)["type"]) << f;
+    EXPECT_TRUE(fs::exists(dir / "out" / "index.html")) << f << ": no report";
     std::printf("%s: done\n", f.filename().c_str());
   }
 }

@@ -92,14 +92,27 @@
     };
   }
 
+  // A colour along a sequence (iterations): dark blue through magenta to orange, every
+  // step distinct and readable on white.
+  var ramp = [[13, 8, 135], [106, 0, 168], [177, 42, 144], [225, 100, 98], [240, 150, 40]];
+  function rampColour(t) {
+    var x = Math.max(0, Math.min(1, t)) * (ramp.length - 1);
+    var i = Math.min(ramp.length - 2, Math.floor(x)), f = x - i;
+    var c = ramp[i].map(function (v, k) { return Math.round(v + f * (ramp[i + 1][k] - v)); });
+    return 'rgb(' + c.join(',') + ')';
+  }
+
   function linesOption(spec) {
+    var n = spec.series.length;
     var series = spec.series.map(function (s, k) {
       var style = s.style || 'linepoints';
       return {
         name: s.name, type: style === 'points' ? 'scatter' : 'line',
         data: s.points, showSymbol: style !== 'line', symbolSize: style === 'points' ? 8 : 5,
         lineStyle: {width: s.width || 1.5, type: s.dashed ? 'dashed' : 'solid'},
-        color: s.color || palette[k % palette.length], connectNulls: false,
+        color: s.color || (spec.gradient ? rampColour(n > 1 ? k / (n - 1) : 0)
+                                         : palette[k % palette.length]),
+        connectNulls: false,
         emphasis: {focus: 'series'}, animation: false
       };
     });
