@@ -4,8 +4,9 @@
 // every figure loaded, the status and every number shown from summary.json match the
 // file, and no request left the machine (the page's own list of loaded resources and the
 // browser's network log). Then, without a browser: a run killed after an iteration shows
-// "running, last finished iteration k", `polywear report` rebuilds a page, and every
-// experiment type writes its page. Regression guards of the report contract.
+// "running, last finished iteration k" and `polywear report` rebuilds a page
+// (test_report_types.cpp: every experiment type writes its page). Regression guards of
+// the report contract.
 //
 // Chromium comes from setup.sh (Debian package `chromium`); without it the browser tests
 // skip and say so.
@@ -335,66 +336,6 @@ TEST_F(ReportPages, KilledEvolutionShowsRunningWithItsLastFinishedIteration) {
     fs::remove(out / "index.html");
     const test::CommandResult r = test::runPolywear({"report", out.string()});
     ASSERT_EQ(r.exit_status, 0) << r.err;
-  }
-}
-
-TEST_F(ReportPages, EveryExperimentTypeWritesItsPage) {
-  struct Case {
-    std::string name;
-    std::vector<std::string> args;
-    std::string section;  ///< id of the type's own section
-  };
-  test::writeFile(dir / "growth.json", R"({"type": "growth_ratio"})");
-  test::writeFile(dir / "sample.json", R"({"type": "excitation_sample", "excitations": [
-      {"plugin": "rail_random", "params": {}},
-      {"plugin": "oor", "params": {"wheel": "both", "source": "file", "file": "oor/measured_like.csv"}}]})");
-  const std::vector<Case> cases = {
-      {"simulate",
-       {experiment("simulate_reference_70kmh.json"), "--set", "simulate.duration_s=0.2"},
-       "forces"},
-      {"compare_wear",
-       {experiment("compare_wear_reference_70kmh.json"), "--set", "compare_wear.revolutions=1"},
-       "models"},
-      {"contact_phase",
-       {experiment("contact_phase_order5.json"), "--set", "contact_phase.frequency_min_Hz=40",
-        "--set", "contact_phase.frequency_max_Hz=80", "--set", "contact_phase.frequency_step_Hz=40",
-        "--set", "contact_phase.revolutions=1", "--set", "contact_phase.settling_s=0.3"},
-       "responses"},
-      {"convergence",
-       {experiment("convergence_rail_c_over_5p3.json"), "--set", "convergence.revolutions=3",
-        "--set", "convergence.settling_s=0.3"},
-       "convergence"},
-      {"linearity",
-       {experiment("linearity_measured_oor_white_noise.json"), "--set", "linearity.revolutions=1",
-        "--set", "linearity.settling_s=0.3", "--set", "linearity.points_per_revolution=1024"},
-       "linearity"},
-      {"profile_check",
-       {experiment("profile_check_manchester.json"), "--set",
-        "profile_check.lateral_shift_step_m=0.0005"},
-       "geometry"},
-      {"growth_ratio", {(dir / "growth.json").string()}, "map"},
-      {"excitation_sample", {(dir / "sample.json").string()}, "excitation"}};
-  for (const Case& c : cases) {
-    std::vector<std::string> args = c.args;
-    args.insert(args.end(), {"--jobs", "2"});
-    const fs::path out = run(c.name, args);
-    if (!fs::exists(out / "index.html")) continue;
-    const std::string html = test::readFile(out / "index.html");
-    const std::string dom = test::stripScripts(html);
-    EXPECT_NE(dom.find("data-status=\"done\""), std::string::npos) << c.name;
-    EXPECT_NE(dom.find("id=\"" + c.section + "\""), std::string::npos) << c.name;
-    // Its own sections found everything they show.
-    EXPECT_EQ(dom.find("cannot be shown"), std::string::npos) << c.name;
-    EXPECT_EQ(dom.find("is not shown"), std::string::npos) << c.name;
-    const Json summary = readJsonFile(out / "summary.json");
-    for (const test::ShownValue& v : test::shownSummaryValues(dom))
-      EXPECT_EQ(test::compareWithSummary(summary, v), "") << c.name;
-    // Every table is linked.
-    for (const auto& e : fs::directory_iterator(out)) {
-      if (e.path().extension() != ".csv") continue;
-      EXPECT_NE(dom.find("href=\"" + e.path().filename().string() + "\""), std::string::npos)
-          << c.name << ": " << e.path().filename();
-    }
   }
 }
 

@@ -328,7 +328,7 @@ void flattenConfig(const Json& v, const std::string& path,
 }
 
 std::string valueText(const Json& v) {
-  if (v.is_null()) return "—";
+  if (v.is_null()) return "null";
   if (v.is_string()) return v.get<std::string>();
   return v.dump();
 }
@@ -362,11 +362,12 @@ std::vector<ConfigDifference> findConfigDifferences(const std::vector<Json>& res
   }
   std::vector<ConfigDifference> out;
   for (const std::string& k : keys) {
-    ConfigDifference d{k, {}};
+    ConfigDifference d{k, {}, {}};
     bool differ = false;
     for (const auto& m : maps) {
       const auto it = m.find(k);
       d.values.push_back(it == m.end() ? Json(nullptr) : it->second);
+      d.present.push_back(it != m.end());
       differ = differ || d.values.back() != d.values.front() || it == m.end();
     }
     if (differ) out.push_back(std::move(d));
@@ -451,7 +452,8 @@ std::string buildComparisonHtml(const std::vector<fs::path>& dirs, const fs::pat
     for (const ConfigDifference& d : diffs) {
       d_html += "<tr data-config-key=\"" + escapeHtml(d.key) + "\"><td><code>" + escapeHtml(d.key) +
                 "</code></td>";
-      for (const Json& v : d.values) d_html += "<td>" + escapeHtml(valueText(v)) + "</td>";
+      for (std::size_t i = 0; i < d.values.size(); ++i)
+        d_html += "<td>" + escapeHtml(d.present[i] ? valueText(d.values[i]) : "(absent)") + "</td>";
       d_html += "</tr>";
     }
     page.html(d_html + "</tbody></table>");

@@ -50,8 +50,9 @@ bool writeReportOrWarn(const ResultsDir& dir) noexcept;
 
 /** One key of two or more resolved configurations whose values differ. **/
 struct ConfigDifference {
-  std::string key;           ///< JSON pointer ("/wear/plugin")
-  std::vector<Json> values;  ///< per run; null where the key is absent
+  std::string key;            ///< JSON pointer ("/wear/plugin")
+  std::vector<Json> values;   ///< per run (null where absent)
+  std::vector<bool> present;  ///< per run: whether the key is there at all
 };
 
 /** The keys (leaves, by JSON pointer) whose values differ between the resolved

@@ -131,6 +131,13 @@ std::optional<CsvData> CsvData::read(const fs::path& file, std::uintmax_t max_by
   return d;
 }
 
+std::vector<std::string> CsvData::readHeader(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line)) return {};
+  return splitCsvLine(line);
+}
+
 int CsvData::indexOf(const std::string& column) const {
   for (std::size_t i = 0; i < names_.size(); ++i)
     if (names_[i] == column) return static_cast<int>(i);

@@ -23,6 +23,8 @@ class CsvData {
   or has no header line. **/
   static std::optional<CsvData> read(const std::filesystem::path& file, std::uintmax_t max_bytes,
                                      std::string* why = nullptr);
+  /** The column names alone (the header line); empty when unreadable. **/
+  static std::vector<std::string> readHeader(const std::filesystem::path& file);
   const std::vector<std::string>& names() const { return names_; }
   bool has(const std::string& column) const;
   std::size_t rows() const { return cells_.size(); }

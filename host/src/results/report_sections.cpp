@@ -1208,6 +1208,10 @@ void genericSection(SectionContext& ctx) {
   const ReportFolder& f = ctx.folder;
   // A tidy speed × order map of the tendency (wear maps) gets a heat map wherever it is.
   for (const std::string& csv : f.csv_files) {
+    // The header first: the large tables of other types need not be read.
+    const std::vector<std::string> h = CsvData::readHeader(f.dir / csv);
+    auto has = [&](const char* c) { return std::find(h.begin(), h.end(), c) != h.end(); };
+    if (!has("speed_kmh") || !has("order") || !has("tendency")) continue;
     std::string why;
     const std::optional<CsvData> t = f.csv(csv, &why);
     if (!t || !t->has("speed_kmh") || !t->has("order") || !t->has("tendency")) continue;

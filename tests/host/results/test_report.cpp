@@ -172,7 +172,9 @@ TEST(Report, ConfigDifferencesLeaveProvenanceOutButNotThePluginBuilds) {
                                             "/wear/file", "/wear/params/t"}));
   ASSERT_EQ(d.size(), 5u);
   EXPECT_EQ(d[1].values, (std::vector<Json>{1, nullptr}));
+  EXPECT_EQ(d[1].present, (std::vector<bool>{true, false}));
   EXPECT_EQ(d[4].values, (std::vector<Json>{nullptr, 3}));
+  EXPECT_EQ(d[4].present, (std::vector<bool>{false, true}));
 }
 
 }  // namespace
