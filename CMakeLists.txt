@@ -60,6 +60,12 @@ include(PolywearPlugin)
 add_subdirectory(host)
 add_subdirectory(plugins)
 
+# What `polywear run` needs and nothing more: the program and every in-tree plug-in,
+# without the tests and benchmarks (`./setup.sh run` builds this target only).
+get_property(polywear_plugin_targets GLOBAL PROPERTY POLYWEAR_PLUGIN_TARGETS)
+add_custom_target(polywear_program)
+add_dependencies(polywear_program polywear ${polywear_plugin_targets})
+
 if(POLYWEAR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

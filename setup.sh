@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine for polywear, builds it, then runs or tests it.
 #
-#   ./setup.sh run [ARGS...]   install what is missing, build, `polywear run ARGS...`
+#   ./setup.sh run [ARGS...]   install what is missing, build the program and its plug-ins
+#                              (not the tests and benchmarks), `polywear run ARGS...`
 #   ./setup.sh test            install what is missing, build, run the test suite, then
 #                              the sanitizer stage below (POLYWEAR_SKIP_SANITIZE=1 skips it)
 #   ./setup.sh sanitize        AddressSanitizer + UndefinedBehaviorSanitizer build (clang)
@@ -47,7 +48,7 @@ fi
 
 build_release() {
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$BUILD_DIR" --parallel "$JOBS"
+  cmake --build "$BUILD_DIR" --parallel "$JOBS" "$@"
 }
 
 # The sanitizer build: clang, -O1 with line tables (readable reports), asserts on, no
@@ -99,7 +100,7 @@ action=${1:-build}
 [ $# -gt 0 ] && shift
 case "$action" in
   build) build_release ;;
-  run) build_release; exec "$BUILD_DIR/bin/polywear" run "$@" ;;
+  run) build_release --target polywear_program; exec "$BUILD_DIR/bin/polywear" run "$@" ;;
   test)
     build_release
     status=0

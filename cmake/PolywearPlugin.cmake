@@ -23,4 +23,6 @@ function(polywear_add_plugin name)
   if(DEFINED POLYWEAR_INSTALL_PLUGIN_DIR)
     install(TARGETS ${target} LIBRARY DESTINATION ${POLYWEAR_INSTALL_PLUGIN_DIR})
   endif()
+  # Collected for the in-tree target `polywear_program` (the program and its plug-ins).
+  set_property(GLOBAL APPEND PROPERTY POLYWEAR_PLUGIN_TARGETS ${target})
 endfunction()
