@@ -5,13 +5,12 @@ patch with Tγ from the creep forces and creepages of the contact state. The num
 quoted widely but were not read in the primary paper, nor was the basis of the rate
 (per metre rolled, or per metre and per mm² of contact); see README.md. **/
 #include <polywear/plugin_support.h>
+#include <polywear/wear_support.h>
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include "wear_common.h"
 
 namespace {
 

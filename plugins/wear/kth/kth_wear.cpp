@@ -20,6 +20,7 @@ When the contact model provides no patch fields, the patch is solved here with F
 material of the contact state. **/
 #include <polywear/mechanics/fastsim.h>
 #include <polywear/plugin_support.h>
+#include <polywear/wear_support.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,8 +29,6 @@ material of the contact state. **/
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "wear_common.h"
 
 namespace {
 

@@ -6,13 +6,12 @@ Bruni, Wear 261, 2006). Applied here to the whole patch: A = π a b, Tγ from th
 forces and creepages of the contact state. See README.md for the sources, what was
 verified and the policy at the K2/K3 boundary. **/
 #include <polywear/plugin_support.h>
+#include <polywear/wear_support.h>
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include "wear_common.h"
 
 namespace {
 

@@ -13,10 +13,9 @@ integral of |τ·s| over the patch is the rigid-slip power Tγ·V (steady rollin
 metre rolled is k_E Tγ / ρ. The exact coefficient of the primary paper was not read; see README.md.
 **/
 #include <polywear/plugin_support.h>
+#include <polywear/wear_support.h>
 
 #include <cmath>
-
-#include "wear_common.h"
 
 namespace {
 

@@ -1,8 +1,16 @@
 /** @file
-What the in-tree wear plug-ins share: the frictional work Tγ, the common wear index, the
-contact area, and the one place where a mass (or volume) removed per metre rolled is
-turned into the depth of the tread strip (METHOD §3 step 2: volume per metre rolled over
-the patch width 2b). Header only; each plug-in compiles it into its own library. **/
+The arithmetic every wear law shares, part of the plug-in SDK: the frictional work Tγ
+with or without the spin term, the check that there is a contact to wear, the common
+wear index Tγ/(π a b), and the one place where a mass or volume removed per metre rolled
+becomes the depth of the tread strip passing the patch (volume per metre rolled over the
+patch width 2b, docs/METHOD.md §3 step 2), plus the unit constants of the twin-disc laws.
+Header only: a plug-in that includes it links nothing more.
+
+A law whose mass loss per metre rolled is a function of Tγ (and of the contact) derives
+from TGammaLaw and writes only that function (plugins/templates/my_wear_model); other
+laws call the functions below themselves (plugins/wear/kth works on the patch). Errors are thrown as
+std::invalid_argument; the plug-in adapter (plugin_support.h) reports them with the plug-in's name.
+**/
 #pragma once
 
 #include <algorithm>
@@ -10,6 +18,8 @@ the patch width 2b). Header only; each plug-in compiles it into its own library.
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "polywear/values.h"
 
@@ -132,5 +142,32 @@ struct ThreeRegimeRate {
 /** Unit conversions of the twin-disc laws, which are published in µg and mm². **/
 inline constexpr double kKgPerUg = 1.0e-9;
 inline constexpr double kMm2PerM2 = 1.0e6;
+
+/** The frame of a wear law written as a mass rate against Tγ (CRTP): Law derives as
+`class Law : public TGammaLaw<Law>` and has
+`double calcMassRate(double t_gamma_N, const ContactState& c) const`, the wheel mass
+removed per metre rolled in kg/m. TGammaLaw reads the parameters `density_kg_per_m3`
+(> 0) and `include_spin` (boolean), which the law's schema must declare, checks the
+contact, computes Tγ and fills the output (depth over 2b, mass rate, wear index). **/
+template <class Law>
+class TGammaLaw {
+ public:
+  explicit TGammaLaw(const nlohmann::json& params)
+      : density_kg_per_m3_(params.at("density_kg_per_m3").get<double>()),
+        include_spin_(params.at("include_spin").get<bool>()) {}
+
+  void evaluate(const WearInput& in, WearOutput& out) const {
+    out = WearOutput{};
+    if (!isInContact(in.contact)) return;
+    const double t_gamma = calcLawTGamma(in.contact, include_spin_);
+    const double mass = static_cast<const Law&>(*this).calcMassRate(t_gamma, in.contact);
+    setFromMassRate(mass, density_kg_per_m3_, in.contact, out);
+  }
+  bool wantsPatch() const { return false; }
+
+ private:
+  double density_kg_per_m3_;
+  bool include_spin_;
+};
 
 }  // namespace polywear::wear
