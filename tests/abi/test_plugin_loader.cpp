@@ -1,5 +1,5 @@
 // The plug-in loader refuses bad libraries with a message that names the file and the
-// reason, and instantiates good ones (ARCHITECTURE "Plug-in contract").
+// reason, and instantiates good ones (ARCHITECTURE §3).
 #include <gtest/gtest.h>
 
 #include "core/schema.h"

@@ -1,4 +1,4 @@
-// The command line contract (ARCHITECTURE "The command line"): exit statuses, and the
+// The command line contract (ARCHITECTURE §4): exit statuses, and the
 // messages of wrong input, which must leave no results behind.
 #include <gtest/gtest.h>
 

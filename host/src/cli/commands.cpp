@@ -45,7 +45,7 @@ class ScratchResults {
 };
 
 std::string experimentTypeList() {
-  std::string s = "Experiment types:\n";
+  std::string s = "Experiment types (\"METHOD §n\" is section n of docs/METHOD.md):\n";
   for (const ExperimentType& t : experimentTypes()) s += "  " + t.name + " — " + t.summary + "\n";
   return s;
 }

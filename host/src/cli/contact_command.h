@@ -1,8 +1,8 @@
 /** @file
 `polywear contact CASE.json [--json] [--fields DIR]`: one contact case solved by one
-contact plug-in, so that models can be compared side by side (ARCHITECTURE "The command
-line"). The case file is validated like an experiment file: every problem is reported
-with its JSON path and the allowed range, and nothing is solved (exit 2). **/
+contact plug-in, so that models can be compared side by side (ARCHITECTURE §4). The case file is
+validated like an experiment file: every problem is reported with its JSON path and the allowed
+range, and nothing is solved (exit 2). **/
 #pragma once
 
 #include <filesystem>

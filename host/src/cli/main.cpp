@@ -1,4 +1,4 @@
-/** The `polywear` command line (ARCHITECTURE "The command line"). Exit status: 0 done,
+/** The `polywear` command line (ARCHITECTURE §4). Exit status: 0 done,
 2 wrong input (nothing run), 3 run failed (finished work kept on disk). **/
 #include <CLI/CLI.hpp>
 

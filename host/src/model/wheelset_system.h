@@ -1,5 +1,5 @@
 /** @file
-The Simbody system of one wheelset on the track (METHOD §8, ARCHITECTURE "Data flow").
+The Simbody system of one wheelset on the track (METHOD §8 and §11, ARCHITECTURE §2).
 
 Ground is the frame that runs with the bogie at the constant speed V (an inertial frame,
 since V is constant); in it the rails move backwards at −V and the wheelset and the

@@ -52,7 +52,7 @@ Json schema() {
           "segments": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 1,
                        "description": "independent segments per iteration (run in parallel with --jobs)"},
           "max_oor_peak_to_peak_um": {"type": "number", "exclusiveMinimum": 0, "maximum": 1e6, "default": 1000, "unit": "um",
-                                      "description": "the run stops (exit 3) once a wheel's OOR exceeds this peak to peak: far beyond it the linear picture of the loop (METHOD 3) no longer holds"}}})json")}});
+                                      "description": "the run stops (exit 3) once a wheel's OOR exceeds this peak to peak: far beyond it the linear picture of the loop (METHOD §3) no longer holds"}}})json")}});
 }
 
 void check(const Json& config, Diagnostics& diag) {

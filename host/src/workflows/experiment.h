@@ -2,7 +2,7 @@
 Experiment types and the configuration of an experiment file.
 
 An experiment file is one JSON object whose "type" names an experiment type; the type
-declares the schema of the whole file (the shared sections come from schema_parts.h),
+declares the schema of the whole file (the shared sections come from simulation_case.h),
 and a function that runs it and writes the results folder. **/
 #pragma once
 
@@ -24,6 +24,7 @@ struct RunOptions {
   std::vector<std::string> overrides;  ///< --set KEY=VALUE
   int jobs = 1;
   bool resume = false;
+  bool overwrite = false;  ///< remove the files of an earlier run in out_dir first
   bool quiet = false;
 };
 

@@ -28,8 +28,9 @@ double quadrature(const FraClass& fra, TrackComponent c, double w1, double w2) {
 }
 
 TEST(FraPsd, VerticalRmsOfTheConventionOverOneToFiftyMetres) {
-  // fra_psd.md: "the vertical RMS over wavelengths 1–50 m is about 2.30 mm for class 6
-  // and 5.71 mm for class 5" (three significant digits, so ± half a unit of the last).
+  // The convention of polywear/mechanics/track_psd.h gives a vertical RMS over
+  // wavelengths 1–50 m of 2.30 mm for class 6 and 5.71 mm for class 5, as the FRA source
+  // quotes (three significant digits, so ± half a unit of the last).
   const double w1 = 2 * kPi / 50.0, w2 = 2 * kPi / 1.0;
   EXPECT_NEAR(
       std::sqrt(calcFraBandVariance(findFraClass(6), TrackComponent::VerticalProfile, w1, w2)) *
