@@ -56,6 +56,7 @@ TEST_P(KillResume, ResumedRunEndsWithTheResultsOfAnUninterruptedRun) {
   const fs::path out = dir / "killed";
   test::writeFile(marker, "pause\n");
   test::BackgroundRun bg = test::startPolywear(args(out, kp.jobs), dir.path());
+  const pid_t bg_pid = bg.pid;
   const bool reached = test::waitForFile(marker.string() + ".reached", 300.0);
   ::kill(bg.pid, SIGKILL);
   EXPECT_EQ(bg.wait(), 128 + SIGKILL);
@@ -68,6 +69,9 @@ TEST_P(KillResume, ResumedRunEndsWithTheResultsOfAnUninterruptedRun) {
       readJsonFile(out / "summary.json");  // whole, and as of the last finished iteration
   EXPECT_EQ(partial["iterations_done"], kp.iteration - 1);
   EXPECT_EQ(partial["status"], "running");
+  // The killed run's lock file is left with its pid, and locks nothing: the resume
+  // below takes it.
+  EXPECT_EQ(test::readFile(out / ".polywear.lock"), std::to_string(bg_pid) + "\n");
 
   fs::remove(marker);
   const auto r1 = test::runPolywear(

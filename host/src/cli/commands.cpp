@@ -44,6 +44,18 @@ class ScratchResults {
   fs::path path_;
 };
 
+std::string resultsFolderHelp() {
+  return "Results folder:\n"
+         "  A folder that holds an earlier polywear result (manifest.json, resolved.json or\n"
+         "  summary.json) is refused with exit status 2 and nothing written, unless --resume\n"
+         "  continues that run or --overwrite first removes the files it wrote (the ones\n"
+         "  manifest.json lists; files of your own there are left alone). manifest.json is\n"
+         "  kept up to date, atomically, as each file is written, so a killed run's files\n"
+         "  are removed too. The folder is locked (.polywear.lock) while a run writes into\n"
+         "  it: a second run on it exits with status 2 and names the first one's pid. The\n"
+         "  lock ends with the process, so a killed run's folder can be resumed at once.\n";
+}
+
 std::string experimentTypeList() {
   std::string s = "Experiment types (\"METHOD §n\" is section n of docs/METHOD.md):\n";
   for (const ExperimentType& t : experimentTypes()) s += "  " + t.name + " — " + t.summary + "\n";
@@ -74,8 +86,13 @@ std::vector<Command> makeCommands(CLI::App& app, GlobalOptions& global) {
     run->add_option("--jobs,-j", s->options.jobs, "parallel jobs")
         ->check(CLI::Range(1, 1024))
         ->type_name("N");
-    run->add_flag("--resume", s->options.resume, "continue an interrupted run in --out DIR");
-    run->footer(experimentTypeList());
+    CLI::Option* resume =
+        run->add_flag("--resume", s->options.resume, "continue an interrupted run in --out DIR");
+    run->add_flag("--overwrite", s->options.overwrite,
+                  "remove the files an earlier run wrote in --out DIR (those its manifest.json "
+                  "lists), then run")
+        ->excludes(resume);
+    run->footer(resultsFolderHelp() + "\n" + experimentTypeList());
     commands.push_back({run, [s, &global] {
                           // Under mpirun every rank runs the experiment; sweeps share their
                           // points (workflows/sweep.h) and only rank 0 writes the results.
@@ -86,6 +103,7 @@ std::vector<Command> makeCommands(CLI::App& app, GlobalOptions& global) {
                           if (!scratch.path().empty()) {
                             s->options.out_dir = scratch.path();
                             s->options.resume = false;
+                            s->options.overwrite = false;
                           }
                           const PluginHost host = loadPlugins(global, true);
                           std::optional<fs::path> file;

@@ -284,7 +284,8 @@ std::string escapeEnhanced(const std::string& s) {
 void writeFields(const fs::path& dir, const PluginInfo& info, const Json& report,
                  const std::vector<PatchElement>& elements, const PatchBuffer& buf,
                  const ContactOutput& out) {
-  ResultsDir results(dir);
+  // A folder of contact fields is written again by the next case: keep what is there.
+  ResultsDir results(dir, ResultsDir::Earlier::Continue);
   results.writeCsv("patch_fields.csv", fieldTable(elements, buf.count));
   results.writeJson("contact.json", report);
   Figure fig("patch_fields", 1500, 560);

@@ -84,6 +84,7 @@ bool Figure::render(const ResultsDir& dir) const {
   std::error_code ec;
   fs::remove(dir.figuresDir() / tmp_gp, ec);
   if (ok) {
+    dir.recordFile("figures/" + name_ + ".png");
     fs::rename(dir.figuresDir() / tmp_png, dir.figuresDir() / (name_ + ".png"), ec);
     ok = !ec;
   }

@@ -1,10 +1,14 @@
 /** @file
-The results folder (ARCHITECTURE "Results folder"): resolved.json, summary.json, tidy
-CSV tables with units in the column names, figures/ and checkpoint/. Every file is
-written atomically. **/
+The results folder (docs/ARCHITECTURE.md §5): resolved.json, summary.json, tidy CSV
+tables with units in the column names, figures/ and checkpoint/. Every file is written
+atomically; manifest.json lists every file polywear wrote here, so that a later run can
+remove exactly those (--overwrite); .polywear.lock is held locked (flock) for as long as
+a ResultsDir lives, so that two runs never write into one folder. **/
 #pragma once
 
 #include <filesystem>
+#include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,9 +42,26 @@ class CsvTable {
 
 class ResultsDir {
  public:
-  /** Creates the folder (and figures/). Throws InputError when it cannot be created or
-  written, so that a run fails before any long work starts. **/
-  explicit ResultsDir(std::filesystem::path root);
+  /** What to do when the folder holds an earlier polywear result (a manifest.json,
+  resolved.json or summary.json). **/
+  enum class Earlier {
+    Refuse,    ///< stop with InputError, nothing written (a new run)
+    Continue,  ///< keep it and add to it (--resume)
+    Overwrite  ///< remove the files its manifest lists first (--overwrite)
+  };
+
+  /** Locks the folder, creates it (and figures/) and deals with an earlier result as
+  `earlier` says. Throws InputError, before anything is written, when another process
+  holds the lock (naming its pid), when an earlier result is refused, and when the
+  folder cannot be created or written, so that a run fails before any long work
+  starts. **/
+  explicit ResultsDir(std::filesystem::path root, Earlier earlier = Earlier::Refuse);
+  ~ResultsDir();
+  ResultsDir(const ResultsDir&) = delete;
+  ResultsDir& operator=(const ResultsDir&) = delete;
+
+  static constexpr const char* kManifestName = "manifest.json";
+  static constexpr const char* kLockName = ".polywear.lock";
 
   const std::filesystem::path& root() const { return root_; }
   std::filesystem::path path(const std::string& relative) const { return root_ / relative; }
@@ -50,10 +71,18 @@ class ResultsDir {
   void writeText(const std::string& relative, const std::string& content) const;
   void writeJson(const std::string& relative, const Json& value) const;
   void writeCsv(const std::string& relative, const CsvTable& table) const;
+  /** Lists a file in the manifest before it is written by other means than the
+  write functions above (a figure that gnuplot draws). **/
+  void recordFile(const std::string& relative) const;
 
  private:
+  void lockOrThrow(bool create);
+  void removeEarlierRun();
   void removeStaleTemporaries() const;
   std::filesystem::path root_;
+  int lock_fd_ = -1;
+  mutable std::mutex manifest_mutex_;
+  mutable std::set<std::string> manifest_;
 };
 
 }  // namespace polywear

@@ -174,7 +174,9 @@ fs::path runExperiment(const Experiment& ex, const PluginHost& plugins, const Ru
                                  where + ")"}});
     }
   }
-  ResultsDir results(out);
+  ResultsDir results(out, options.resume      ? ResultsDir::Earlier::Continue
+                          : options.overwrite ? ResultsDir::Earlier::Overwrite
+                                              : ResultsDir::Earlier::Refuse);
   if (!options.resume) results.writeJson("resolved.json", ex.config);
   const Json* timeout = nullptr;
   if (ex.config.contains("simulation") && ex.config["simulation"].contains("plugin_call_timeout_s"))
