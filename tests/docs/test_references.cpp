@@ -155,7 +155,8 @@ class Checker {
   bool resolves(const std::string& file, const std::string& ref) const {
     // Placeholders of examples, and headers the build writes.
     static const std::set<std::string> not_files = {
-        "my_wear.cpp", "my_model.cpp", "models/vehicles/NAME.json", "default_experiment.h"};
+        "my_wear.cpp",   "my_model.cpp", "models/vehicles/NAME.json", "default_experiment.h",
+        "report_css.h", "report_js.h",  "report_echarts.h"};
     if (not_files.count(ref)) return true;
     const fs::path dir = fs::path(file).parent_path();
     for (const fs::path& base :
