@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "geometry/geometry_config.h"
 #include "geometry/profile.h"
 #include "geometry/wheelset_geometry.h"
 
@@ -15,11 +16,8 @@ namespace {
 using namespace polywear::geometry;
 
 WheelsetGeometrySetup standardSetup() {
-  WheelsetGeometrySetup s;
-  const Profile w = makeS1002Wheel();
-  const Profile r = make60E1Rail().calcInclined(0.025);
-  s.wheels = {w, w};
-  s.rails = {r, r};
+  // S1002 on 60E1 at 1:40, the defaults of the section.
+  WheelsetGeometrySetup s = defaultWheelsetGeometrySetup();
   s.nominal_radius_m = 0.46;
   return s;
 }

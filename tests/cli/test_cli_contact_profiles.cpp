@@ -41,5 +41,26 @@ TEST(ContactWithProfiles, ProfilesNeedTheVerticalLoad) {
       << r.err;
 }
 
+TEST(ContactWithProfiles, TheTableLoadIsTheCasesVerticalLoad) {
+  // Regression guard: the contact table is built at vertical_load_N, so the geometry's
+  // table_normal_load_N of earlier versions is refused at its path, nothing solved.
+  test::TempDir dir("contact_profiles");
+  Json c =
+      readJsonFile(test::modelsDir() / "contact" / "manchester_benchmark_centred_left_wheel.json");
+  c["profiles"]["wheel_profile"]["file"] =
+      (test::modelsDir() / "profiles" / "MBench_S1002_v3.prw").string();
+  c["profiles"]["rail_profile"]["file"] =
+      (test::modelsDir() / "profiles" / "MBench_UIC60_v3.prr").string();
+  c["profiles"]["contact_point"]["table_normal_load_N"] = 2e4;
+  test::writeFile(dir / "case.json", c.dump(2));
+  auto r = test::runPolywear({"contact", (dir / "case.json").string()});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("/profiles/contact_point/table_normal_load_N: no longer accepted: the "
+                       "contact table is built at the case's vertical_load_N"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 }  // namespace
 }  // namespace polywear

@@ -57,6 +57,21 @@ TEST_F(CliModel, MissingRequiredValueIsRefusedWithItsPath) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+TEST_F(CliModel, AModelThatSetsTheTableLoadIsRefusedWithItsPath) {
+  // Regression guard: the contact table is built at the model's static wheel load; the
+  // key of earlier versions, which was silently replaced, is refused with the reason.
+  Json m = referenceModel();
+  m["wheel_rail_geometry"]["profiles"]["contact_point"] = {{"table_normal_load_N", 1e5}};
+  auto r = run(simulate(m));
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("/model/wheel_rail_geometry/profiles/contact_point/table_normal_load_N: no "
+                       "longer accepted: the contact table is built at the model's static wheel "
+                       "load"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST_F(CliModel, ModelFileThatDoesNotExist) {
   auto r = run(simulate("vehicles/no_such_wheelset.json"));
   EXPECT_EQ(r.exit_status, 2);

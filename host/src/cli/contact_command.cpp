@@ -91,7 +91,7 @@ Json contactCaseSchema() {
                 "description": "with profiles: which wheel's contact is solved"}
     }
   })json");
-  Json profiles = geometry::wheelsetGeometrySchema();
+  Json profiles = geometry::wheelsetGeometrySchema("the case's vertical_load_N");
   profiles["x-optional"] = true;
   profiles["description"] =
       "wheel and rail profiles on the track; the geometry gives the contact point and curvatures "
@@ -358,9 +358,8 @@ ContactInput contactInputOf(const Json& c, geometry::WheelRailContact* found) {
   if (c.contains("profiles")) {
     // The elastic contact point depends on the load: build the table at this case's
     // (the vertical load; on a tread the normal load is within 0.1 % of it).
-    Json profiles = c["profiles"];
-    profiles["contact_point"]["table_normal_load_N"] = c["vertical_load_N"].get<double>();
-    const auto geo = geometry::buildContactGeometry(profiles, "/profiles");
+    const auto geo = geometry::buildContactGeometry(c["profiles"], "/profiles",
+                                                    c["vertical_load_N"].get<double>());
     geometry::WheelRailContact g;
     geo->find(c["wheel"] == "left" ? 0u : 1u, c["lateral_shift_m"].get<double>(), 0.0, g);
     const double cg = std::cos(g.contact_angle_rad);

@@ -125,10 +125,8 @@ void validateObject(const Json& schema, Json& v, const std::string& path, Diagno
   const Json* additional =
       schema.contains("additionalProperties") ? &schema["additionalProperties"] : nullptr;
   std::vector<std::string> names;
-  for (const auto& [k, sub] : props.items()) {
-    (void)sub;
-    names.push_back(k);
-  }
+  for (const auto& [k, sub] : props.items())
+    if (!sub.contains("x-removed")) names.push_back(k);
   for (auto it = v.begin(); it != v.end(); ++it) {
     const std::string& key = it.key();
     if (props.contains(key)) {
@@ -183,6 +181,10 @@ void validateObject(const Json& schema, Json& v, const std::string& path, Diagno
 
 void validateSchema(const Json& schema, Json& v, const std::string& path, Diagnostics& diag,
                     const SchemaContext& ctx) {
+  if (schema.contains("x-removed")) {
+    diag.add(path, "no longer accepted: " + schema["x-removed"].get<std::string>());
+    return;
+  }
   if (schema.value("x-file-or-object", false) && v.is_string()) {
     const std::string name = v.get<std::string>();
     const fs::path file = resolveInputFile(name, ctx);
@@ -307,6 +309,7 @@ void checkSchema(const Json& schema, const std::string& path, Diagnostics& diag)
                                                  "x-plugin",
                                                  "x-file-or-object",
                                                  "x-optional",
+                                                 "x-removed",
                                                  "minLength",
                                                  "title"};
   if (!schema.is_object()) {
@@ -330,6 +333,7 @@ void checkSchema(const Json& schema, const std::string& path, Diagnostics& diag)
         checkSchema(sub, path + "/properties/" + name, diag);
     }
     if (k == "items") checkSchema(v, path + "/items", diag);
+    if (k == "x-removed" && !v.is_string()) diag.add(path + "/x-removed", "must be a string");
     if (k == "type") {
       for (const std::string& t : typesOf(schema))
         if (t != "number" && t != "integer" && t != "string" && t != "boolean" && t != "object" &&

@@ -19,6 +19,7 @@ own configuration and by every plug-in's parameter schema:
     x-plugin          "contact" | "wear" | "excitation": a {plugin, params} section
     x-file-or-object  a string here names a JSON file holding the object
     x-optional        an object section that is not filled in when absent
+    x-removed         a key no longer accepted; the value says why (and what instead)
 
 Every problem is collected with its JSON pointer; nothing stops at the first one. **/
 #pragma once

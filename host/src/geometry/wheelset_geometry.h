@@ -66,12 +66,16 @@ elastic contact. Building the table costs about three times the rigid one. **/
 
 namespace polywear::geometry {
 
+// The set-up is filled from the declaration of the wheelset-geometry section
+// (geometry_config.h, wheelsetGeometryParameters()), which holds the defaults; in code,
+// start from defaultWheelsetGeometrySetup(). No member has a default of its own.
+
 /** Range and resolution of the precomputed table. **/
 struct TableSpec {
-  double lateral_shift_max_m = 0.015;  ///< table covers ±this
-  double lateral_shift_step_m = 1e-4;
-  double roll_max_rad = 0.01;      ///< table covers ±this
-  std::uint32_t roll_points = 11;  ///< ≥ 2
+  double lateral_shift_max_m{};  ///< table covers ±this
+  double lateral_shift_step_m{};
+  double roll_max_rad{};       ///< table covers ±this
+  std::uint32_t roll_points{};  ///< ≥ 2
 };
 
 /** Which contact point the table gives the dynamics. **/
@@ -86,11 +90,10 @@ enum class TableContactPoint {
 
 /** The elastic contact (virtual penetration) and its use in the table. **/
 struct ElasticContactSpec {
-  TableContactPoint table_contact_point = TableContactPoint::VirtualPenetration;
-  /** Normal load of the table's contact points: the static wheel load of the reference
-  locomotive wheelset (METHOD §8: 105 kN preload per axle end plus half of
-  3562 kg · 9.81 m/s²). **/
-  double table_normal_load_N = 105e3 + 0.5 * 3562.0 * 9.81;
+  TableContactPoint table_contact_point{};
+  /** Normal load of the table's contact points (a vehicle model builds its table at its
+  own static wheel load). **/
+  double table_normal_load_N{};
   VirtualPenetrationOptions options;
 };
 
@@ -100,15 +103,15 @@ struct WheelsetGeometrySetup {
   symmetric pair). Rails as laid, i.e. already inclined. **/
   std::array<Profile, 2> wheels;
   std::array<Profile, 2> rails;
-  std::array<double, 2> flange_back_to_taping_line_m{0.070, 0.070};
-  double gauge_m = 1.435;
-  double gauge_depth_m = 0.014;
-  double flange_back_spacing_m = 1.360;
-  double nominal_radius_m = 0.625;
+  std::array<double, 2> flange_back_to_taping_line_m{};
+  double gauge_m{};
+  double gauge_depth_m{};
+  double flange_back_spacing_m{};
+  double nominal_radius_m{};
   /** Surfaces steeper than this (wheel and rail) are cut off: no contact there. **/
-  double max_surface_slope = 5.671281819617709;  // tan 80°
-  double search_step_m = 1e-4;
-  double two_point_tolerance_m = 1e-4;
+  double max_surface_slope{};
+  double search_step_m{};
+  double two_point_tolerance_m{};
   TableSpec table;
   ElasticContactSpec elastic;
 };

@@ -16,13 +16,15 @@ tests and of studies that want to separate the effect of the profile shape. **/
 
 namespace polywear::model {
 
+/** Filled from the model file's wheel_rail_geometry/cone_on_crown section, whose
+declaration (coneOnCrownParameters() of vehicle_model.h) holds the defaults. **/
 struct ConeOnCrownParams {
-  double nominal_radius_m = 0.625;
-  double conicity = 0.025;
-  double rail_crown_radius_m = 0.3;
-  double contact_half_spacing_m = 0.75;
+  double nominal_radius_m{};
+  double conicity{};
+  double rail_crown_radius_m{};
+  double contact_half_spacing_m{};
   /** Transverse radius of the tread (0: a straight cone). Positive for a convex tread. **/
-  double wheel_transverse_radius_m = 0.0;
+  double wheel_transverse_radius_m{};
 };
 
 class ConeOnCrownGeometry final : public geometry::ContactGeometry {
@@ -32,6 +34,7 @@ class ConeOnCrownGeometry final : public geometry::ContactGeometry {
             geometry::WheelRailContact& out) const override;
   double centredRollingRadius() const override { return p_.nominal_radius_m; }
   double contactSpacing() const override { return 2.0 * p_.contact_half_spacing_m; }
+  const ConeOnCrownParams& params() const { return p_; }
 
  private:
   ConeOnCrownParams p_;

@@ -11,43 +11,61 @@ namespace polywear::model {
 
 using namespace SimTK;
 
+const ParameterTable<IntegratorSettings>& integratorParameters() {
+  static const ParameterTable<IntegratorSettings> table = [] {
+    using P = IntegratorSettings;
+    ParameterTable<P> t;
+    t.add("method", &P::method)
+        .keyword("enum", Json::array({"rk2", "rk3", "rk_merson", "rk_feldberg", "verlet", "euler",
+                                      "semi_explicit_euler2", "cpodes"}))
+        .def("rk_merson")
+        .describe(
+            "Simbody integrator (the default follows the accuracy study in "
+            "models/vehicles/README.md)");
+    t.add("fixed_step_s", &P::fixed_step_s)
+        .min(0)
+        .max(0.01)
+        .def(2.5e-4)
+        .unit("s")
+        .describe("fixed step size; 0 selects error control with `accuracy`");
+    t.add("accuracy", &P::accuracy)
+        .above(0)
+        .max(0.1)
+        .def(1e-6)
+        .describe("relative accuracy of the error-controlled integrators");
+    t.add("max_step_s", &P::max_step_s)
+        .min(0)
+        .def(0)
+        .unit("s")
+        .describe("largest step of the error-controlled integrators (0: none)");
+    t.add("min_step_s", &P::min_step_s)
+        .min(0)
+        .max(1e-3)
+        .def(1e-8)
+        .unit("s")
+        .describe(
+            "smallest step of the error-controlled integrators; 100 steps in a row at this size "
+            "mean the accuracy cannot be met, which stops the run (exit 3) instead of crawling "
+            "on (0: no limit)");
+    t.add("internal_step_limit", &P::internal_step_limit)
+        .min(10)
+        .def(100000)
+        .describe("steps per call before an integrator reports back");
+    return t;
+  }();
+  return table;
+}
+
 Json integratorSchema() {
-  return Json::parse(R"json({
-    "type": "object",
-    "properties": {
-      "method": {"type": "string", "default": "rk_merson",
-                 "enum": ["rk2", "rk3", "rk_merson", "rk_feldberg", "verlet", "euler", "semi_explicit_euler2", "cpodes"],
-                 "description": "Simbody integrator (the default follows the accuracy study in models/vehicles/README.md)"},
-      "fixed_step_s": {"type": "number", "minimum": 0, "maximum": 0.01, "default": 2.5e-4, "unit": "s",
-                       "description": "fixed step size; 0 selects error control with `accuracy`"},
-      "accuracy": {"type": "number", "exclusiveMinimum": 0, "maximum": 0.1, "default": 1e-6,
-                   "description": "relative accuracy of the error-controlled integrators"},
-      "max_step_s": {"type": "number", "minimum": 0, "default": 0, "unit": "s",
-                     "description": "largest step of the error-controlled integrators (0: none)"},
-      "min_step_s": {"type": "number", "minimum": 0, "maximum": 1e-3, "default": 1e-8, "unit": "s",
-                     "description": "smallest step of the error-controlled integrators; 100 steps in a row at this size mean the accuracy cannot be met, which stops the run (exit 3) instead of crawling on (0: no limit)"},
-      "internal_step_limit": {"type": "integer", "minimum": 10, "default": 100000,
-                              "description": "steps per call before an integrator reports back"}
-    }
-  })json");
+  return integratorParameters().schema();
 }
 
 IntegratorSettings integratorSettingsFrom(const Json& j) {
-  IntegratorSettings s;
-  s.method = j["method"];
-  s.fixed_step_s = j["fixed_step_s"];
-  s.accuracy = j["accuracy"];
-  s.max_step_s = j["max_step_s"];
-  s.min_step_s = j["min_step_s"];
-  s.internal_step_limit = j["internal_step_limit"];
-  return s;
+  return integratorParameters().fill(j);
 }
 
 IntegratorSettings defaultIntegratorSettings() {
-  Json section = Json::object();
-  Diagnostics diag;
-  validateSchema(integratorSchema(), section, "/integrator", diag, SchemaContext{});
-  return integratorSettingsFrom(section);
+  return integratorParameters().defaults();
 }
 
 namespace {

@@ -9,22 +9,26 @@ sample here, and the angle grid is filled by interpolation afterwards). **/
 #include <string>
 
 #include "core/errors.h"
+#include "core/parameters.h"
 #include "model/wheelset_system.h"
 
 namespace polywear::model {
 
-/** Use defaultIntegratorSettings() for the defaults of an experiment (the accuracy
-study's choice); the member initialisers here are only placeholders. **/
+/** Filled from the `integrator` section, whose declaration (integratorParameters())
+holds the defaults (the accuracy study's choice); in code, start from
+defaultIntegratorSettings(). **/
 struct IntegratorSettings {
   /** rk2 | rk3 | rk_merson | rk_feldberg | verlet | euler | semi_explicit_euler2 | cpodes **/
-  std::string method = "rk_merson";
-  double fixed_step_s = 2.5e-4;  ///< > 0: fixed step; 0: error-controlled
-  double accuracy = 1e-6;        ///< relative accuracy when error-controlled
-  double max_step_s = 0.0;       ///< 0: no limit
-  double min_step_s = 0.0;       ///< 0: no limit; else a smaller step needed is a run error
-  int internal_step_limit = 100000;
+  std::string method;
+  double fixed_step_s{};  ///< > 0: fixed step; 0: error-controlled
+  double accuracy{};      ///< relative accuracy when error-controlled
+  double max_step_s{};    ///< 0: no limit
+  double min_step_s{};    ///< 0: no limit; else a smaller step needed is a run error
+  int internal_step_limit{};
 };
 
+/** The declaration of the `integrator` section (core/parameters.h). **/
+const ParameterTable<IntegratorSettings>& integratorParameters();
 /** Schema of the `integrator` section. **/
 Json integratorSchema();
 /** The settings an experiment gets when its `integrator` section is left out. **/

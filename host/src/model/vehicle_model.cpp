@@ -8,116 +8,283 @@ namespace polywear::model {
 
 namespace {
 
-const char* kModelSchema = R"json({
-  "type": "object",
-  "properties": {
-    "title": {"type": "string", "description": "free text"},
-    "description": {"type": "string", "description": "free text"},
-    "wheelset": {
-      "type": "object",
-      "required": ["mass_kg"],
-      "properties": {
-        "mass_kg": {"type": "number", "exclusiveMinimum": 0, "unit": "kg", "description": "wheelset mass"},
-        "roll_inertia_kg_m2": {"type": "number", "exclusiveMinimum": 0, "default": 1900, "unit": "kg m^2",
-                               "description": "moment of inertia about the longitudinal axis (assumed default)"},
-        "yaw_inertia_kg_m2": {"type": "number", "exclusiveMinimum": 0, "default": 1900, "unit": "kg m^2",
-                              "description": "moment of inertia about the vertical axis (assumed default)"},
-        "spin_inertia_kg_m2": {"type": "number", "exclusiveMinimum": 0, "default": 350, "unit": "kg m^2",
-                               "description": "moment of inertia about the axle (assumed default)"}
-      }
-    },
-    "primary_suspension": {
-      "type": "object",
-      "required": ["preload_N", "stiffness_vertical_N_per_m"],
-      "properties": {
-        "lateral_half_spacing_m": {"type": "number", "exclusiveMinimum": 0, "default": 1.0, "unit": "m",
-                                   "description": "lateral distance of each spring from the wheelset centre (assumed default)"},
-        "preload_N": {"type": "number", "minimum": 0, "unit": "N", "description": "vertical preload on each axle end"},
-        "stiffness_longitudinal_N_per_m": {"type": "number", "minimum": 0, "default": 0, "unit": "N/m"},
-        "stiffness_lateral_N_per_m": {"type": "number", "minimum": 0, "default": 0, "unit": "N/m"},
-        "stiffness_vertical_N_per_m": {"type": "number", "minimum": 0, "unit": "N/m"},
-        "damping_longitudinal_N_s_per_m": {"type": "number", "minimum": 0, "default": 0, "unit": "N s/m"},
-        "damping_lateral_N_s_per_m": {"type": "number", "minimum": 0, "default": 0, "unit": "N s/m"},
-        "damping_vertical_N_s_per_m": {"type": "number", "minimum": 0, "default": 0, "unit": "N s/m"},
-        "frame_follows_track": {"type": "boolean", "default": true,
-                                "description": "the frame the springs are tied to runs along the track's mean line (the average of both rails' irregularity, cross level as roll) like a bogie guided by the track; false: a straight line"}
-      }
-    },
-    "sleeper": {
-      "type": "object",
-      "required": ["mass_kg", "ballast_stiffness_vertical_N_per_m"],
-      "properties": {
-        "mass_kg": {"type": "number", "exclusiveMinimum": 0, "unit": "kg", "description": "co-running sleeper mass"},
-        "ballast_stiffness_vertical_N_per_m": {"type": "number", "exclusiveMinimum": 0, "unit": "N/m"},
-        "ballast_damping_vertical_N_s_per_m": {"type": "number", "minimum": 0, "default": 0, "unit": "N s/m"},
-        "lateral_dof": {"type": "boolean", "default": false, "description": "let the sleeper move laterally"},
-        "ballast_stiffness_lateral_N_per_m": {"type": "number", "minimum": 0, "default": 5.0e7, "unit": "N/m",
-                                              "description": "used when lateral_dof (assumed default)"},
-        "ballast_damping_lateral_N_s_per_m": {"type": "number", "minimum": 0, "default": 4.0e4, "unit": "N s/m",
-                                              "description": "used when lateral_dof (assumed default)"},
-        "roll_dof": {"type": "boolean", "default": false, "description": "let the sleeper roll"},
-        "roll_inertia_kg_m2": {"type": "number", "exclusiveMinimum": 0, "default": 60, "unit": "kg m^2",
-                               "description": "used when roll_dof (assumed default)"},
-        "ballast_stiffness_roll_N_m_per_rad": {"type": "number", "minimum": 0, "default": 3.0e8, "unit": "N m/rad",
-                                               "description": "used when roll_dof (assumed default)"},
-        "ballast_damping_roll_N_m_s_per_rad": {"type": "number", "minimum": 0, "default": 8.0e4, "unit": "N m s/rad",
-                                               "description": "used when roll_dof (assumed default)"}
-      }
-    },
-    "rail_pads": {
-      "type": "object",
-      "properties": {
-        "enabled": {"type": "boolean", "default": false, "description": "rails as bodies on pads (else rigid on the sleeper)"},
-        "rail_mass_kg": {"type": "number", "exclusiveMinimum": 0, "default": 36, "unit": "kg",
-                         "description": "co-running mass of one rail: 60 kg/m over one 0.6 m bay (assumed default)"},
-        "stiffness_N_per_m": {"type": "number", "exclusiveMinimum": 0, "default": 6.5e8, "unit": "N/m",
-                              "description": "pad stiffness under one rail (assumed default)"},
-        "damping_N_s_per_m": {"type": "number", "minimum": 0, "default": 7.5e4, "unit": "N s/m",
-                              "description": "pad damping under one rail (assumed default)"}
-      }
-    },
-    "material": {
-      "type": "object",
-      "properties": {
-        "youngs_modulus_Pa": {"type": "number", "exclusiveMinimum": 0, "default": 2.1e11, "unit": "Pa"},
-        "poisson_ratio": {"type": "number", "minimum": 0, "exclusiveMaximum": 0.5, "default": 0.28},
-        "friction_coefficient": {"type": "number", "exclusiveMinimum": 0, "maximum": 2, "default": 0.3}
-      }
-    },
-    "gravity_m_per_s2": {"type": "number", "minimum": 0, "default": 9.81, "unit": "m/s^2"},
-    "wheel_rail_geometry": {
-      "type": "object",
-      "properties": {
-        "type": {"type": "string", "enum": ["profiles", "cone_on_crown"], "default": "profiles",
-                 "description": "profiles: wheel and rail profiles with a contact table; cone_on_crown: conical tread on a circular rail crown, linearised"},
-        "cone_on_crown": {
-          "type": "object",
-          "properties": {
-            "nominal_radius_m": {"type": "number", "exclusiveMinimum": 0, "default": 0.625, "unit": "m"},
-            "conicity": {"type": "number", "minimum": 0, "maximum": 0.5, "default": 0.025,
-                         "description": "tread slope (1:40 = 0.025)"},
-            "rail_crown_radius_m": {"type": "number", "exclusiveMinimum": 0, "default": 0.3, "unit": "m"},
-            "contact_half_spacing_m": {"type": "number", "exclusiveMinimum": 0, "default": 0.75, "unit": "m"},
-            "wheel_transverse_radius_m": {"type": "number", "default": 0, "unit": "m",
-                                          "description": "0: straight cone; > 0 convex, < 0 hollow tread"}
-          }
-        }
-      }
-    }
-  },
-  "required": ["wheelset", "primary_suspension", "sleeper"]
-})json";
+const ParameterTable<WheelsetParams>& wheelsetParameters() {
+  static const ParameterTable<WheelsetParams> table = [] {
+    using P = WheelsetParams;
+    ParameterTable<P> t;
+    t.add("mass_kg", &P::mass_kg).above(0).unit("kg").describe("wheelset mass").required();
+    t.add("roll_inertia_kg_m2", &P::roll_inertia_kg_m2)
+        .above(0)
+        .def(1900)
+        .unit("kg m^2")
+        .describe("moment of inertia about the longitudinal axis (assumed default)");
+    t.add("yaw_inertia_kg_m2", &P::yaw_inertia_kg_m2)
+        .above(0)
+        .def(1900)
+        .unit("kg m^2")
+        .describe("moment of inertia about the vertical axis (assumed default)");
+    t.add("spin_inertia_kg_m2", &P::spin_inertia_kg_m2)
+        .above(0)
+        .def(350)
+        .unit("kg m^2")
+        .describe("moment of inertia about the axle (assumed default)");
+    return t;
+  }();
+  return table;
+}
+
+// The defaults of the suspension and the sleeper are the reference model's values
+// (METHOD §8, models/vehicles/reference_wheelset.json), so that a file leaving a key
+// out gets the physical value and not a spring of zero stiffness.
+const ParameterTable<SuspensionParams>& suspensionParameters() {
+  static const ParameterTable<SuspensionParams> table = [] {
+    using P = SuspensionParams;
+    ParameterTable<P> t;
+    t.add("lateral_half_spacing_m", &P::lateral_half_spacing_m)
+        .above(0)
+        .def(1.0)
+        .unit("m")
+        .describe("lateral distance of each spring from the wheelset centre (assumed default)");
+    t.add("preload_N", &P::preload_N)
+        .min(0)
+        .unit("N")
+        .describe("vertical preload on each axle end")
+        .required();
+    t.add("stiffness_longitudinal_N_per_m", &P::stiffness_longitudinal_N_per_m)
+        .min(0)
+        .def(3.6e7)
+        .unit("N/m")
+        .describe("longitudinal stiffness at each axle end");
+    t.add("stiffness_lateral_N_per_m", &P::stiffness_lateral_N_per_m)
+        .min(0)
+        .def(4.8e6)
+        .unit("N/m")
+        .describe("lateral stiffness at each axle end");
+    t.add("stiffness_vertical_N_per_m", &P::stiffness_vertical_N_per_m)
+        .min(0)
+        .unit("N/m")
+        .describe("vertical stiffness at each axle end")
+        .required();
+    t.add("damping_longitudinal_N_s_per_m", &P::damping_longitudinal_N_s_per_m)
+        .min(0)
+        .def(0)
+        .unit("N s/m")
+        .describe("longitudinal damping at each axle end (not given in the source)");
+    t.add("damping_lateral_N_s_per_m", &P::damping_lateral_N_s_per_m)
+        .min(0)
+        .def(0)
+        .unit("N s/m")
+        .describe("lateral damping at each axle end (not given in the source)");
+    t.add("damping_vertical_N_s_per_m", &P::damping_vertical_N_s_per_m)
+        .min(0)
+        .def(4.0e4)
+        .unit("N s/m")
+        .describe("vertical damping at each axle end");
+    t.add("frame_follows_track", &P::frame_follows_track)
+        .def(true)
+        .describe(
+            "the frame the springs are tied to runs along the track's mean line (the average of "
+            "both rails' irregularity, cross level as roll) like a bogie guided by the track; "
+            "false: a straight line");
+    return t;
+  }();
+  return table;
+}
+
+const ParameterTable<SleeperParams>& sleeperParameters() {
+  static const ParameterTable<SleeperParams> table = [] {
+    using P = SleeperParams;
+    ParameterTable<P> t;
+    t.add("mass_kg", &P::mass_kg)
+        .above(0)
+        .unit("kg")
+        .describe("co-running sleeper mass")
+        .required();
+    t.add("ballast_stiffness_vertical_N_per_m", &P::ballast_stiffness_vertical_N_per_m)
+        .above(0)
+        .unit("N/m")
+        .describe("vertical ballast stiffness under the sleeper")
+        .required();
+    t.add("ballast_damping_vertical_N_s_per_m", &P::ballast_damping_vertical_N_s_per_m)
+        .min(0)
+        .def(1.5e5)
+        .unit("N s/m")
+        .describe("vertical ballast damping under the sleeper");
+    t.add("lateral_dof", &P::lateral_dof).def(false).describe("let the sleeper move laterally");
+    t.add("ballast_stiffness_lateral_N_per_m", &P::ballast_stiffness_lateral_N_per_m)
+        .min(0)
+        .def(5.0e7)
+        .unit("N/m")
+        .describe("used when lateral_dof (assumed default)");
+    t.add("ballast_damping_lateral_N_s_per_m", &P::ballast_damping_lateral_N_s_per_m)
+        .min(0)
+        .def(4.0e4)
+        .unit("N s/m")
+        .describe("used when lateral_dof (assumed default)");
+    t.add("roll_dof", &P::roll_dof).def(false).describe("let the sleeper roll");
+    t.add("roll_inertia_kg_m2", &P::roll_inertia_kg_m2)
+        .above(0)
+        .def(60)
+        .unit("kg m^2")
+        .describe("used when roll_dof (assumed default)");
+    t.add("ballast_stiffness_roll_N_m_per_rad", &P::ballast_stiffness_roll_N_m_per_rad)
+        .min(0)
+        .def(3.0e8)
+        .unit("N m/rad")
+        .describe("used when roll_dof (assumed default)");
+    t.add("ballast_damping_roll_N_m_s_per_rad", &P::ballast_damping_roll_N_m_s_per_rad)
+        .min(0)
+        .def(8.0e4)
+        .unit("N m s/rad")
+        .describe("used when roll_dof (assumed default)");
+    return t;
+  }();
+  return table;
+}
+
+const ParameterTable<RailPadParams>& railPadParameters() {
+  static const ParameterTable<RailPadParams> table = [] {
+    using P = RailPadParams;
+    ParameterTable<P> t;
+    t.add("enabled", &P::enabled)
+        .def(false)
+        .describe("rails as bodies on pads (else rigid on the sleeper)");
+    t.add("rail_mass_kg", &P::rail_mass_kg)
+        .above(0)
+        .def(36)
+        .unit("kg")
+        .describe("co-running mass of one rail: 60 kg/m over one 0.6 m bay (assumed default)");
+    t.add("stiffness_N_per_m", &P::stiffness_N_per_m)
+        .above(0)
+        .def(6.5e8)
+        .unit("N/m")
+        .describe("pad stiffness under one rail (assumed default)");
+    t.add("damping_N_s_per_m", &P::damping_N_s_per_m)
+        .min(0)
+        .def(7.5e4)
+        .unit("N s/m")
+        .describe("pad damping under one rail (assumed default)");
+    return t;
+  }();
+  return table;
+}
+
+/** The material section fills members of the model itself. **/
+const ParameterTable<VehicleModel>& materialParameters() {
+  static const ParameterTable<VehicleModel> table = [] {
+    using P = VehicleModel;
+    ParameterTable<P> t;
+    t.add("youngs_modulus_Pa", &P::youngs_modulus_Pa)
+        .above(0)
+        .def(2.1e11)
+        .unit("Pa")
+        .describe("Young's modulus of wheel and rail (steel)");
+    t.add("poisson_ratio", [](P& v) -> double& { return v.material.poisson_ratio; })
+        .min(0)
+        .below(0.5)
+        .def(0.28)
+        .describe("Poisson's ratio of wheel and rail");
+    t.add("friction_coefficient", [](P& v) -> double& { return v.material.friction_coefficient; })
+        .above(0)
+        .max(2)
+        .def(0.3)
+        .describe("wheel-rail coefficient of friction (dry rail)");
+    return t;
+  }();
+  return table;
+}
+
+/** The wheel_rail_geometry section: which geometry, and its parameters. **/
+struct GeometrySection {
+  std::string type;
+  ConeOnCrownParams cone_on_crown;
+};
+
+const ParameterTable<GeometrySection>& geometryParameters() {
+  static const ParameterTable<GeometrySection> table = [] {
+    using P = GeometrySection;
+    ParameterTable<P> t;
+    t.add("type", &P::type)
+        .keyword("enum", Json::array({"profiles", "cone_on_crown"}))
+        .def("profiles")
+        .describe(
+            "profiles: wheel and rail profiles with a contact table; cone_on_crown: conical "
+            "tread on a circular rail crown, linearised");
+    t.section("cone_on_crown", &P::cone_on_crown, coneOnCrownParameters())
+        .describe("conical tread on a circular rail crown (used when type is cone_on_crown)");
+    Json profiles = geometry::wheelsetGeometrySchema(
+        "the model's static wheel load (primary_suspension/preload_N plus half the "
+        "wheelset's weight)");
+    profiles["description"] = "wheel and rail profiles on the track (used when type is profiles)";
+    t.other("profiles", profiles);
+    return t;
+  }();
+  return table;
+}
 
 }  // namespace
 
-Json vehicleModelSchema() {
-  static const Json schema = [] {
-    Json s = Json::parse(kModelSchema);
-    Json profiles = geometry::wheelsetGeometrySchema();
-    profiles["description"] = "wheel and rail profiles on the track (used when type is profiles)";
-    s["properties"]["wheel_rail_geometry"]["properties"]["profiles"] = profiles;
-    return s;
+const ParameterTable<ConeOnCrownParams>& coneOnCrownParameters() {
+  static const ParameterTable<ConeOnCrownParams> table = [] {
+    using P = ConeOnCrownParams;
+    ParameterTable<P> t;
+    t.add("nominal_radius_m", &P::nominal_radius_m)
+        .above(0)
+        .def(0.625)
+        .unit("m")
+        .describe("wheel rolling radius in the centred position");
+    t.add("conicity", &P::conicity)
+        .min(0)
+        .max(0.5)
+        .def(0.025)
+        .describe("tread slope (1:40 = 0.025)");
+    t.add("rail_crown_radius_m", &P::rail_crown_radius_m)
+        .above(0)
+        .def(0.3)
+        .unit("m")
+        .describe("radius of the rail head's crown");
+    t.add("contact_half_spacing_m", &P::contact_half_spacing_m)
+        .above(0)
+        .def(0.75)
+        .unit("m")
+        .describe("lateral distance of each contact from the wheelset centre");
+    t.add("wheel_transverse_radius_m", &P::wheel_transverse_radius_m)
+        .def(0)
+        .unit("m")
+        .describe("0: straight cone; > 0 convex, < 0 hollow tread");
+    return t;
   }();
+  return table;
+}
+
+const ParameterTable<VehicleModel>& vehicleModelParameters() {
+  static const ParameterTable<VehicleModel> table = [] {
+    using P = VehicleModel;
+    ParameterTable<P> t;
+    t.other("title", {{"type", "string"}, {"description", "free text"}});
+    t.other("description", {{"type", "string"}, {"description", "free text"}});
+    t.section("wheelset", &P::wheelset, wheelsetParameters()).required();
+    t.section("primary_suspension", &P::suspension, suspensionParameters()).required();
+    t.section("sleeper", &P::sleeper, sleeperParameters()).required();
+    t.section("rail_pads", &P::rail_pads, railPadParameters());
+    t.section("material", [](P& v) -> P& { return v; }, materialParameters());
+    t.add("gravity_m_per_s2", &P::gravity_m_per_s2)
+        .min(0)
+        .def(9.81)
+        .unit("m/s^2")
+        .describe("gravitational acceleration");
+    t.other("wheel_rail_geometry", geometryParameters().schema());
+    return t;
+  }();
+  return table;
+}
+
+double VehicleModel::staticWheelLoad() const {
+  return suspension.preload_N + 0.5 * wheelset.mass_kg * gravity_m_per_s2;
+}
+
+Json vehicleModelSchema() {
+  static const Json schema = vehicleModelParameters().schema();
   return schema;
 }
 
@@ -140,61 +307,18 @@ void checkVehicleModel(const Json& m, const std::string& path, Diagnostics& diag
 }
 
 VehicleModel buildVehicleModel(const Json& m) {
-  VehicleModel v;
-  const Json& w = m["wheelset"];
-  v.wheelset.mass_kg = w["mass_kg"];
-  v.wheelset.roll_inertia_kg_m2 = w["roll_inertia_kg_m2"];
-  v.wheelset.yaw_inertia_kg_m2 = w["yaw_inertia_kg_m2"];
-  v.wheelset.spin_inertia_kg_m2 = w["spin_inertia_kg_m2"];
-  const Json& s = m["primary_suspension"];
-  v.suspension.lateral_half_spacing_m = s["lateral_half_spacing_m"];
-  v.suspension.preload_N = s["preload_N"];
-  v.suspension.stiffness_longitudinal_N_per_m = s["stiffness_longitudinal_N_per_m"];
-  v.suspension.stiffness_lateral_N_per_m = s["stiffness_lateral_N_per_m"];
-  v.suspension.stiffness_vertical_N_per_m = s["stiffness_vertical_N_per_m"];
-  v.suspension.damping_longitudinal_N_s_per_m = s["damping_longitudinal_N_s_per_m"];
-  v.suspension.damping_lateral_N_s_per_m = s["damping_lateral_N_s_per_m"];
-  v.suspension.damping_vertical_N_s_per_m = s["damping_vertical_N_s_per_m"];
-  v.suspension.frame_follows_track = s["frame_follows_track"];
-  const Json& sl = m["sleeper"];
-  v.sleeper.mass_kg = sl["mass_kg"];
-  v.sleeper.ballast_stiffness_vertical_N_per_m = sl["ballast_stiffness_vertical_N_per_m"];
-  v.sleeper.ballast_damping_vertical_N_s_per_m = sl["ballast_damping_vertical_N_s_per_m"];
-  v.sleeper.lateral_dof = sl["lateral_dof"];
-  v.sleeper.ballast_stiffness_lateral_N_per_m = sl["ballast_stiffness_lateral_N_per_m"];
-  v.sleeper.ballast_damping_lateral_N_s_per_m = sl["ballast_damping_lateral_N_s_per_m"];
-  v.sleeper.roll_dof = sl["roll_dof"];
-  v.sleeper.roll_inertia_kg_m2 = sl["roll_inertia_kg_m2"];
-  v.sleeper.ballast_stiffness_roll_N_m_per_rad = sl["ballast_stiffness_roll_N_m_per_rad"];
-  v.sleeper.ballast_damping_roll_N_m_s_per_rad = sl["ballast_damping_roll_N_m_s_per_rad"];
-  const Json& rp = m["rail_pads"];
-  v.rail_pads.enabled = rp["enabled"];
-  v.rail_pads.rail_mass_kg = rp["rail_mass_kg"];
-  v.rail_pads.stiffness_N_per_m = rp["stiffness_N_per_m"];
-  v.rail_pads.damping_N_s_per_m = rp["damping_N_s_per_m"];
-  const Json& mat = m["material"];
-  v.youngs_modulus_Pa = mat["youngs_modulus_Pa"];
-  v.material.poisson_ratio = mat["poisson_ratio"];
-  v.material.friction_coefficient = mat["friction_coefficient"];
+  VehicleModel v = vehicleModelParameters().fill(m);
   v.material.shear_modulus_Pa = v.youngs_modulus_Pa / (2.0 * (1.0 + v.material.poisson_ratio));
-  v.gravity_m_per_s2 = m["gravity_m_per_s2"];
   v.geometry_config = m["wheel_rail_geometry"];
-  if (v.geometry_config["type"] == "profiles") {
+  const GeometrySection g = geometryParameters().fill(v.geometry_config);
+  if (g.type == "profiles") {
     // The elastic contact points of the table are those of this model's static wheel load.
-    Json profiles = v.geometry_config["profiles"];
-    profiles["contact_point"]["table_normal_load_N"] =
-        v.suspension.preload_N + 0.5 * v.wheelset.mass_kg * v.gravity_m_per_s2;
-    v.geometry = geometry::buildContactGeometry(profiles, "/model/wheel_rail_geometry/profiles");
+    v.geometry = geometry::buildContactGeometry(v.geometry_config["profiles"],
+                                                "/model/wheel_rail_geometry/profiles",
+                                                v.staticWheelLoad());
     return v;
   }
-  const Json& cone = v.geometry_config["cone_on_crown"];
-  ConeOnCrownParams cp;
-  cp.nominal_radius_m = cone["nominal_radius_m"];
-  cp.conicity = cone["conicity"];
-  cp.rail_crown_radius_m = cone["rail_crown_radius_m"];
-  cp.contact_half_spacing_m = cone["contact_half_spacing_m"];
-  cp.wheel_transverse_radius_m = cone["wheel_transverse_radius_m"];
-  v.geometry = std::make_shared<ConeOnCrownGeometry>(cp);
+  v.geometry = std::make_shared<ConeOnCrownGeometry>(g.cone_on_crown);
   return v;
 }
 

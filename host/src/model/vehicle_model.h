@@ -8,55 +8,61 @@ geometry and the material (METHOD §8). Values are SI with the unit in every key
 
 #include "core/errors.h"
 #include "core/json_io.h"
+#include "core/parameters.h"
 #include "geometry/contact_geometry.h"
+#include "model/cone_geometry.h"
 #include "polywear/values.h"
 
 namespace polywear::model {
 
+// Every member below is filled from the declaration of its section in vehicle_model.cpp
+// (vehicleModelParameters()), which holds the keys, defaults, ranges and units: none is
+// initialised to a value of its own.
+
 struct WheelsetParams {
-  double mass_kg = 3562.0;
-  double roll_inertia_kg_m2 = 1900.0;
-  double yaw_inertia_kg_m2 = 1900.0;
-  double spin_inertia_kg_m2 = 350.0;
+  double mass_kg{};
+  double roll_inertia_kg_m2{};
+  double yaw_inertia_kg_m2{};
+  double spin_inertia_kg_m2{};
 };
 
 /** Linear spring-dampers in three axes at each axle end, tied to a frame that moves at
 the running speed (the bogie frame), plus the vertical preload carried by each. **/
 struct SuspensionParams {
-  double lateral_half_spacing_m = 1.0;
-  double preload_N = 105000.0;
-  double stiffness_longitudinal_N_per_m = 3.6e7;
-  double stiffness_lateral_N_per_m = 4.8e6;
-  double stiffness_vertical_N_per_m = 2.9e6;
-  double damping_longitudinal_N_s_per_m = 0.0;
-  double damping_lateral_N_s_per_m = 0.0;
-  double damping_vertical_N_s_per_m = 4.0e4;
+  double lateral_half_spacing_m{};
+  double preload_N{};
+  double stiffness_longitudinal_N_per_m{};
+  double stiffness_lateral_N_per_m{};
+  double stiffness_vertical_N_per_m{};
+  double damping_longitudinal_N_s_per_m{};
+  double damping_lateral_N_s_per_m{};
+  double damping_vertical_N_s_per_m{};
   /** The frame runs along the track's mean line (average of both rails' irregularity,
   with the cross level as roll) instead of a straight line, as a bogie guided by the
   track does at the wavelengths of track geometry. **/
-  bool frame_follows_track = true;
+  bool frame_follows_track{};
 };
 
 /** The sleeper under the wheelset, running with it, on the ballast. **/
 struct SleeperParams {
-  double mass_kg = 308.0;
-  double ballast_stiffness_vertical_N_per_m = 5.4e8;
-  double ballast_damping_vertical_N_s_per_m = 1.5e5;
-  bool lateral_dof = false;
-  double ballast_stiffness_lateral_N_per_m = 0.0;
-  double ballast_damping_lateral_N_s_per_m = 0.0;
-  bool roll_dof = false;
-  double roll_inertia_kg_m2 = 0.0;
-  double ballast_stiffness_roll_N_m_per_rad = 0.0;
-  double ballast_damping_roll_N_m_s_per_rad = 0.0;
+  double mass_kg{};
+  double ballast_stiffness_vertical_N_per_m{};
+  double ballast_damping_vertical_N_s_per_m{};
+  bool lateral_dof{};
+  double ballast_stiffness_lateral_N_per_m{};
+  double ballast_damping_lateral_N_s_per_m{};
+  bool roll_dof{};
+  double roll_inertia_kg_m2{};
+  double ballast_stiffness_roll_N_m_per_rad{};
+  double ballast_damping_roll_N_m_s_per_rad{};
 };
 
 /** Rails as bodies on pads on the sleeper (off: rails rigid on the sleeper). **/
 struct RailPadParams {
-  bool enabled = false;
-  double rail_mass_kg = 0.0;  ///< co-running mass of one rail
-  double stiffness_N_per_m = 0.0;
-  double damping_N_s_per_m = 0.0;
+  bool enabled{};
+  double rail_mass_kg{};  ///< co-running mass of one rail
+  double stiffness_N_per_m{};
+  double damping_N_s_per_m{};
 };
 
 struct VehicleModel {
@@ -65,11 +71,20 @@ struct VehicleModel {
   SleeperParams sleeper;
   RailPadParams rail_pads;
   Material material;  ///< G from E and ν
-  double youngs_modulus_Pa = 2.1e11;
-  double gravity_m_per_s2 = 9.81;
+  double youngs_modulus_Pa{};
+  double gravity_m_per_s2{};
   std::shared_ptr<const geometry::ContactGeometry> geometry;
   Json geometry_config;  ///< the resolved "wheel_rail_geometry" section
+  /** Static load carried by each wheel: the preload plus half the wheelset's weight. **/
+  double staticWheelLoad() const;
 };
+
+/** The declaration of a model file: every key with its member, default, range, unit
+and description (core/parameters.h). The "wheel_rail_geometry" section is built by
+buildVehicleModel: the cone_on_crown set by coneOnCrownParameters(), the profiles by
+the geometry's own declaration (geometry/geometry_config.h). **/
+const ParameterTable<VehicleModel>& vehicleModelParameters();
+const ParameterTable<ConeOnCrownParams>& coneOnCrownParameters();
 
 /** Schema of a model file. **/
 Json vehicleModelSchema();
@@ -77,7 +92,8 @@ Json vehicleModelSchema();
 /** Cross-field checks of a resolved model section at JSON pointer `path`. **/
 void checkVehicleModel(const Json& model, const std::string& path, Diagnostics& diag);
 
-/** Builds the model (including the contact geometry tables) from a resolved section. **/
+/** Builds the model (including the contact geometry tables) from a resolved section.
+The contact table of profiles is built at the model's static wheel load. **/
 VehicleModel buildVehicleModel(const Json& model);
 
 }  // namespace polywear::model

@@ -8,6 +8,7 @@ models to differ mainly in the coefficient. **/
 
 #include "analysis/angle_grid.h"
 #include "analysis/fourier.h"
+#include "core/parameters.h"
 #include "core/text.h"
 #include "results/plots.h"
 #include "workflows/experiment.h"
@@ -20,19 +21,49 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/** The `compare_wear` section (its wear models are read as they are). **/
+struct CompareWearSettings {
+  int revolutions{};
+  double settling_revolutions{};
+  std::size_t points_per_revolution{};
+  int max_order{};
+};
+
+const ParameterTable<CompareWearSettings>& compareWearParameters() {
+  static const ParameterTable<CompareWearSettings> table = [] {
+    using P = CompareWearSettings;
+    ParameterTable<P> t;
+    t.other("models", Json::parse(R"json({"type": "array", "minItems": 1,
+        "items": {"type": "object", "x-plugin": "wear"},
+        "default": [{"plugin": "kth"}, {"plugin": "usfd"}, {"plugin": "brr"}, {"plugin": "zobory"}],
+        "description": "wear plug-ins to compare {plugin, params}"})json"));
+    t.add("revolutions", &P::revolutions)
+        .min(1)
+        .max(100000)
+        .def(2)
+        .describe("wheel revolutions simulated and averaged");
+    t.add("settling_revolutions", &P::settling_revolutions)
+        .min(0)
+        .max(1000)
+        .def(0.5)
+        .describe("revolutions run and discarded first");
+    t.add("points_per_revolution", &P::points_per_revolution)
+        .min(64)
+        .max(65536)
+        .def(4096)
+        .describe("uniform angle grid of the wear");
+    t.add("max_order", &P::max_order)
+        .min(1)
+        .max(1000)
+        .def(40)
+        .describe("orders kept in the filtered fluctuation");
+    return t;
+  }();
+  return table;
+}
+
 Json schema() {
-  Json s = experimentSchema({{"compare_wear", Json::parse(R"json({"type": "object", "properties": {
-      "models": {"type": "array", "minItems": 1, "items": {"type": "object", "x-plugin": "wear"},
-                 "default": [{"plugin": "kth"}, {"plugin": "usfd"}, {"plugin": "brr"}, {"plugin": "zobory"}],
-                 "description": "wear plug-ins to compare {plugin, params}"},
-      "revolutions": {"type": "integer", "minimum": 1, "maximum": 100000, "default": 2,
-                      "description": "wheel revolutions simulated and averaged"},
-      "settling_revolutions": {"type": "number", "minimum": 0, "maximum": 1000, "default": 0.5,
-                               "description": "revolutions run and discarded first"},
-      "points_per_revolution": {"type": "integer", "minimum": 64, "maximum": 65536, "default": 4096,
-                                "description": "uniform angle grid of the wear"},
-      "max_order": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 40,
-                    "description": "orders kept in the filtered fluctuation"}}})json")}});
+  Json s = experimentSchema({{"compare_wear", compareWearParameters().schema()}});
   s["properties"]["excitations"]["default"] = Json::parse(
       R"json([{"plugin": "oor", "params": {"wheel": "both", "source": "file", "file": "oor/measured_like.csv"}}])json");
   return s;
@@ -40,8 +71,8 @@ Json schema() {
 
 void check(const Json& config, Diagnostics& diag) {
   checkSimulationSections(config, diag);
-  const Json& c = config["compare_wear"];
-  if (c["max_order"].get<int>() >= c["points_per_revolution"].get<int>() / 2)
+  const CompareWearSettings c = compareWearParameters().fill(config["compare_wear"]);
+  if (c.max_order >= static_cast<int>(c.points_per_revolution) / 2)
     diag.add("/compare_wear/max_order", "must be below points_per_revolution / 2");
 }
 
@@ -63,11 +94,11 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
 
 void run(RunContext& ctx) {
   const SimulationCase c = simulationCaseFrom(ctx.config);
-  const Json& cw = ctx.config["compare_wear"];
-  const Json& models = cw["models"];
-  const int revolutions = cw["revolutions"], max_order = cw["max_order"];
-  const double settle = cw["settling_revolutions"];
-  const std::size_t M = cw["points_per_revolution"].get<std::size_t>();
+  const CompareWearSettings cw = compareWearParameters().fill(ctx.config["compare_wear"]);
+  const Json& models = ctx.config["compare_wear"]["models"];
+  const int revolutions = cw.revolutions, max_order = cw.max_order;
+  const double settle = cw.settling_revolutions;
+  const std::size_t M = cw.points_per_revolution;
   const std::size_t K = models.size();
 
   // Labels: the plug-in name, numbered where a plug-in appears more than once.

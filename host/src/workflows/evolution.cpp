@@ -19,6 +19,7 @@ iteration in progress and `--resume` continues it bit for bit. **/
 #include "analysis/angle_grid.h"
 #include "analysis/fourier.h"
 #include "core/parallel.h"
+#include "core/parameters.h"
 #include "core/text.h"
 #include "results/plots.h"
 #include "results/report.h"
@@ -33,42 +34,88 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/** The `evolution` section. **/
+struct EvolutionSettings {
+  int iterations{};
+  int revolutions{};
+  std::size_t points_per_revolution{};
+  double amplification{};
+  int max_order{};
+  bool lanczos{};
+  double settling_revolutions{};
+  int segments{};
+  double max_oor_peak_to_peak_um{};
+};
+
+const ParameterTable<EvolutionSettings>& evolutionParameters() {
+  static const ParameterTable<EvolutionSettings> table = [] {
+    using P = EvolutionSettings;
+    ParameterTable<P> t;
+    t.add("iterations", &P::iterations).min(1).max(100000).def(10).describe("OOR updates");
+    t.add("revolutions", &P::revolutions)
+        .min(1)
+        .max(1000000)
+        .def(5)
+        .describe("wheel revolutions simulated and averaged per iteration");
+    t.add("points_per_revolution", &P::points_per_revolution)
+        .min(64)
+        .max(65536)
+        .def(4096)
+        .describe("uniform angle grid of the wear and the OOR");
+    t.add("amplification", &P::amplification)
+        .above(0)
+        .def(1e6)
+        .describe(
+            "k: the wear averaged per revolution, times k, is removed each iteration, so one "
+            "iteration stands for k revolutions of running");
+    t.add("max_order", &P::max_order)
+        .min(1)
+        .max(1000)
+        .def(40)
+        .describe("highest order kept by the Fourier filter");
+    t.add("lanczos", &P::lanczos)
+        .def(false)
+        .describe("weight the orders by Lanczos sigma factors against ringing");
+    t.add("settling_revolutions", &P::settling_revolutions)
+        .min(0)
+        .max(1000)
+        .def(1)
+        .describe("revolutions run and discarded before each segment");
+    t.add("segments", &P::segments)
+        .min(1)
+        .max(1000)
+        .def(1)
+        .describe("independent segments per iteration (run in parallel with --jobs)");
+    t.add("max_oor_peak_to_peak_um", &P::max_oor_peak_to_peak_um)
+        .above(0)
+        .max(1e6)
+        .def(1000)
+        .unit("um")
+        .describe(
+            "the run stops (exit 3) once a wheel's OOR exceeds this peak to peak: far beyond it "
+            "the linear picture of the loop (METHOD §3) no longer holds");
+    return t;
+  }();
+  return table;
+}
+
 Json schema() {
-  return experimentSchema({{"wear", wearSectionSchema()},
-                           {"evolution", Json::parse(R"json({"type": "object", "properties": {
-          "iterations": {"type": "integer", "minimum": 1, "maximum": 100000, "default": 10,
-                         "description": "OOR updates"},
-          "revolutions": {"type": "integer", "minimum": 1, "maximum": 1000000, "default": 5,
-                          "description": "wheel revolutions simulated and averaged per iteration"},
-          "points_per_revolution": {"type": "integer", "minimum": 64, "maximum": 65536, "default": 4096,
-                                    "description": "uniform angle grid of the wear and the OOR"},
-          "amplification": {"type": "number", "exclusiveMinimum": 0, "default": 1e6,
-                            "description": "k: the wear averaged per revolution, times k, is removed each iteration, so one iteration stands for k revolutions of running"},
-          "max_order": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 40,
-                        "description": "highest order kept by the Fourier filter"},
-          "lanczos": {"type": "boolean", "default": false,
-                      "description": "weight the orders by Lanczos sigma factors against ringing"},
-          "settling_revolutions": {"type": "number", "minimum": 0, "maximum": 1000, "default": 1,
-                                   "description": "revolutions run and discarded before each segment"},
-          "segments": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 1,
-                       "description": "independent segments per iteration (run in parallel with --jobs)"},
-          "max_oor_peak_to_peak_um": {"type": "number", "exclusiveMinimum": 0, "maximum": 1e6, "default": 1000, "unit": "um",
-                                      "description": "the run stops (exit 3) once a wheel's OOR exceeds this peak to peak: far beyond it the linear picture of the loop (METHOD §3) no longer holds"}}})json")}});
+  return experimentSchema(
+      {{"wear", wearSectionSchema()}, {"evolution", evolutionParameters().schema()}});
 }
 
 void check(const Json& config, Diagnostics& diag) {
   checkSimulationSections(config, diag);
-  const Json& e = config["evolution"];
-  const int M = e["points_per_revolution"], n = e["max_order"], revs = e["revolutions"],
-            seg = e["segments"];
-  if (n >= M / 2)
-    diag.add("/evolution/max_order", "got " + std::to_string(n) +
+  const EvolutionSettings e = evolutionParameters().fill(config["evolution"]);
+  const int M = static_cast<int>(e.points_per_revolution);
+  if (e.max_order >= M / 2)
+    diag.add("/evolution/max_order", "got " + std::to_string(e.max_order) +
                                          ", must be below points_per_revolution / 2 (" +
                                          std::to_string(M / 2) + ")");
-  if (seg > revs)
-    diag.add("/evolution/segments", "got " + std::to_string(seg) +
-                                        ", must not exceed revolutions (" + std::to_string(revs) +
-                                        ")");
+  if (e.segments > e.revolutions)
+    diag.add("/evolution/segments", "got " + std::to_string(e.segments) +
+                                        ", must not exceed revolutions (" +
+                                        std::to_string(e.revolutions) + ")");
 }
 
 /** Peak-to-peak of a periodic grid, in µm. **/
@@ -321,13 +368,12 @@ namespace {
 
 void run(RunContext& ctx) {
   const SimulationCase c = simulationCaseFrom(ctx.config);
-  const Json& e = ctx.config["evolution"];
-  const int iterations = e["iterations"], revolutions = e["revolutions"],
-            max_order = e["max_order"];
-  const std::size_t M = e["points_per_revolution"].get<std::size_t>();
-  const double k = e["amplification"], settle = e["settling_revolutions"];
-  const bool lanczos = e["lanczos"];
-  const int segments = e["segments"];
+  const EvolutionSettings e = evolutionParameters().fill(ctx.config["evolution"]);
+  const int iterations = e.iterations, revolutions = e.revolutions, max_order = e.max_order;
+  const std::size_t M = e.points_per_revolution;
+  const double k = e.amplification, settle = e.settling_revolutions;
+  const bool lanczos = e.lanczos;
+  const int segments = e.segments;
   const double r0 = c.model.geometry->centredRollingRadius();
   const double C = 2 * kPi * r0;
   const double x0 = c.run.track_start_m;
@@ -369,7 +415,7 @@ void run(RunContext& ctx) {
   Json status = {{"status", "running"}, {"contact_loss", nullptr}, {"circumference_m", C}};
   writeResults(ctx, history, max_order, status, false);
 
-  const double oor_limit_um = e["max_oor_peak_to_peak_um"];
+  const double oor_limit_um = e.max_oor_peak_to_peak_um;
   // Stops the run once a wheel's OOR is beyond the limit: after an update, and on resume.
   auto checkOorLimit = [&]() {
     const IterationState& last = history.back();

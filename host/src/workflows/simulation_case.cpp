@@ -5,47 +5,111 @@
 namespace polywear {
 
 namespace {
+
 constexpr double kPi = 3.14159265358979323846;
+
+const ParameterTable<model::TractionSettings>& tractionParameters() {
+  static const ParameterTable<model::TractionSettings> table = [] {
+    using P = model::TractionSettings;
+    ParameterTable<P> t;
+    t.choice("mode", &P::mode,
+             {{"none", P::Mode::None}, {"torque", P::Mode::Torque}, {"creepage", P::Mode::Creepage}})
+        .def("none")
+        .describe(
+            "none; a constant axle torque; or the torque that holds a mean creepage");
+    t.add("torque_Nm", &P::torque_Nm)
+        .def(0)
+        .unit("N m")
+        .describe("with mode torque; > 0 drives");
+    t.add("creepage", &P::creepage)
+        .min(-0.05)
+        .max(0.05)
+        .def(0)
+        .describe(
+            "with mode creepage: mean longitudinal creepage (Kalker's sign: < 0 under traction)");
+    return t;
+  }();
+  return table;
+}
+
+const ParameterTable<SimulationCase>& simulationSectionParameters() {
+  static const ParameterTable<SimulationCase> table = [] {
+    using P = SimulationCase;
+    ParameterTable<P> t;
+    t.add("rail_sample_step_m", &P::rail_sample_step_m)
+        .above(0)
+        .max(0.1)
+        .def(0.005)
+        .unit("m")
+        .describe("grid step on which rail excitation is sampled and interpolated");
+    t.add("track_start_m", [](P& c) -> double& { return c.run.track_start_m; })
+        .def(0)
+        .unit("m")
+        .describe("track position at t = 0");
+    t.add("allow_flight", [](P& c) -> bool& { return c.run.allow_flight; })
+        .def(false)
+        .describe("let a wheel lift off; otherwise contact loss stops the run (exit 3)");
+    t.add("contact_shape_from_waviness",
+          [](P& c) -> bool& { return c.run.contact_shape_from_waviness; })
+        .def(true)
+        .describe(
+            "the contact's longitudinal curvatures include the wheel's polar curvature with its "
+            "OOR and the rail's own curvature -z''; false: the wheel's radius only and a "
+            "straight rail (the radius-only treatment)");
+    t.add("plugin_call_timeout_s", &P::plugin_call_timeout_s)
+        .min(0)
+        .max(86400)
+        .def(60)
+        .unit("s")
+        .describe(
+            "a plug-in call or an integrator step running longer stops the run (exit 3, "
+            "finished work kept); 0: no limit");
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+const ParameterTable<SimulationCase>& simulationCaseParameters() {
+  static const ParameterTable<SimulationCase> table = [] {
+    using P = SimulationCase;
+    ParameterTable<P> t;
+    Json model = model::vehicleModelSchema();
+    model["x-file-or-object"] = true;
+    model["default"] = "vehicles/reference_wheelset.json";
+    model["description"] =
+        "vehicle/track model: a file name (relative to the experiment or to models/) or the "
+        "object";
+    t.other("model", model);
+    t.convert<double>("speed_kmh", [](P& c) -> double& { return c.run.speed_m_s; },
+                      [](double kmh) { return kmh / 3.6; })
+        .above(0)
+        .max(500)
+        .def(70)
+        .unit("km/h")
+        .describe("running speed");
+    t.other("contact", {{"type", "object"},
+                        {"x-plugin", "contact"},
+                        {"default", {{"plugin", "hertz_fastsim"}}},
+                        {"description", "contact model {plugin, params}"}});
+    t.other("excitations",
+            {{"type", "array"},
+             {"default", Json::array()},
+             {"items", {{"type", "object"}, {"x-plugin", "excitation"}}},
+             {"description", "excitation plug-ins {plugin, params}; their effects add up"}});
+    t.section("integrator", &P::integrator, model::integratorParameters());
+    t.section("traction", [](P& c) -> model::TractionSettings& { return c.run.traction; },
+              tractionParameters());
+    t.section("simulation", [](P& c) -> P& { return c; }, simulationSectionParameters());
+    t.add("seed", &P::seed).min(0).def(1).describe("base seed of every random excitation");
+    return t;
+  }();
+  return table;
 }
 
 Json simulationProperties() {
-  Json model = model::vehicleModelSchema();
-  model["x-file-or-object"] = true;
-  model["default"] = "vehicles/reference_wheelset.json";
-  model["description"] =
-      "vehicle/track model: a file name (relative to the experiment or to models/) or the object";
-  Json props = {
-      {"model", model},
-      {"speed_kmh",
-       Json::parse(R"json({"type": "number", "exclusiveMinimum": 0, "maximum": 500, "default": 70,
-                                    "unit": "km/h", "description": "running speed"})json")},
-      {"contact",
-       Json::parse(
-           R"json({"type": "object", "x-plugin": "contact", "default": {"plugin": "hertz_fastsim"},
-                                  "description": "contact model {plugin, params}"})json")},
-      {"excitations", Json::parse(R"json({"type": "array", "default": [],
-                                      "items": {"type": "object", "x-plugin": "excitation"},
-                                      "description": "excitation plug-ins {plugin, params}; their effects add up"})json")},
-      {"integrator", model::integratorSchema()},
-      {"traction", Json::parse(R"json({"type": "object", "properties": {
-          "mode": {"type": "string", "enum": ["none", "torque", "creepage"], "default": "none",
-                   "description": "none; a constant axle torque; or the torque that holds a mean creepage"},
-          "torque_Nm": {"type": "number", "default": 0, "unit": "N m", "description": "with mode torque; > 0 drives"},
-          "creepage": {"type": "number", "minimum": -0.05, "maximum": 0.05, "default": 0,
-                       "description": "with mode creepage: mean longitudinal creepage (Kalker's sign: < 0 under traction)"}}})json")},
-      {"simulation", Json::parse(R"json({"type": "object", "properties": {
-          "rail_sample_step_m": {"type": "number", "exclusiveMinimum": 0, "maximum": 0.1, "default": 0.005, "unit": "m",
-                                 "description": "grid step on which rail excitation is sampled and interpolated"},
-          "track_start_m": {"type": "number", "default": 0, "unit": "m", "description": "track position at t = 0"},
-          "allow_flight": {"type": "boolean", "default": false,
-                           "description": "let a wheel lift off; otherwise contact loss stops the run (exit 3)"},
-          "contact_shape_from_waviness": {"type": "boolean", "default": true,
-                           "description": "the contact's longitudinal curvatures include the wheel's polar curvature with its OOR and the rail's own curvature -z''; false: the wheel's radius only and a straight rail (the radius-only treatment)"},
-          "plugin_call_timeout_s": {"type": "number", "minimum": 0, "maximum": 86400, "default": 60, "unit": "s",
-                                    "description": "a plug-in call or an integrator step running longer stops the run (exit 3, finished work kept); 0: no limit"}}})json")},
-      {"seed", Json::parse(R"json({"type": "integer", "minimum": 0, "default": 1,
-                               "description": "base seed of every random excitation"})json")}};
-  return props;
+  return simulationCaseParameters().schema()["properties"];
 }
 
 Json experimentSchema(const Json& extra, bool with_simulation) {
@@ -82,25 +146,10 @@ double SimulationCase::circumference_m() const {
 }
 
 SimulationCase simulationCaseFrom(const Json& config) {
-  SimulationCase c;
+  SimulationCase c = simulationCaseParameters().fill(config);
   c.model = model::buildVehicleModel(config["model"]);
-  c.run.speed_m_s = config["speed_kmh"].get<double>() / 3.6;
-  c.run.track_start_m = config["simulation"]["track_start_m"];
-  c.run.allow_flight = config["simulation"]["allow_flight"];
-  c.run.contact_shape_from_waviness = config["simulation"]["contact_shape_from_waviness"];
-  const Json& tr = config["traction"];
-  if (tr["mode"] == "torque") {
-    c.run.traction.mode = model::TractionSettings::Mode::Torque;
-    c.run.traction.torque_Nm = tr["torque_Nm"];
-  } else if (tr["mode"] == "creepage") {
-    c.run.traction.mode = model::TractionSettings::Mode::Creepage;
-    c.run.traction.creepage = tr["creepage"];
-  }
-  c.integrator = model::integratorSettingsFrom(config["integrator"]);
   c.contact = config["contact"];
   c.excitations = config["excitations"];
-  c.rail_sample_step_m = config["simulation"]["rail_sample_step_m"];
-  c.seed = config["seed"];
   return c;
 }
 

@@ -7,6 +7,7 @@ The parts every simulation-based experiment shares: the schema of the sections
 #include <memory>
 
 #include "core/json_io.h"
+#include "core/parameters.h"
 #include "model/excitation_set.h"
 #include "model/simulation.h"
 #include "model/vehicle_model.h"
@@ -14,6 +15,13 @@ The parts every simulation-based experiment shares: the schema of the sections
 #include "plugins/plugin_host.h"
 
 namespace polywear {
+
+struct SimulationCase;
+
+/** The declaration of the shared sections (core/parameters.h): speed_kmh, integrator,
+traction, simulation and seed fill a SimulationCase; model, contact and excitations are
+read by simulationCaseFrom. **/
+const ParameterTable<SimulationCase>& simulationCaseParameters();
 
 /** Top-level schema properties shared by simulation-based experiments. **/
 Json simulationProperties();
@@ -28,14 +36,19 @@ Json wearSectionSchema();
 /** Cross-field checks of the shared sections. **/
 void checkSimulationSections(const Json& config, Diagnostics& diag);
 
+/** The shared sections of an experiment; the numbers are filled from
+simulationCaseParameters(), which holds the defaults. **/
 struct SimulationCase {
   model::VehicleModel model;
-  model::RunSettings run;
+  model::RunSettings run;  ///< speed, simulation section, traction
   model::IntegratorSettings integrator;
   Json contact;      ///< resolved {plugin, params}
   Json excitations;  ///< resolved list of {plugin, params}
-  double rail_sample_step_m = 0.005;
-  std::uint64_t seed = 1;
+  double rail_sample_step_m{};
+  /** The watchdog's limit; the experiment runner sets the watchdog from the resolved
+  section before the type runs. **/
+  double plugin_call_timeout_s{};
+  std::uint64_t seed{};
   double speed_m_s() const { return run.speed_m_s; }
   double circumference_m() const;
 };

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/geometry_config.h"
 #include "geometry/profile.h"
 #include "geometry/wheelset_geometry.h"
 
@@ -14,11 +15,8 @@ namespace polywear::geometry {
 namespace {
 
 WheelsetGeometrySetup standardSetup(std::uint32_t roll_points = 11) {
-  WheelsetGeometrySetup s;
-  const Profile w = makeS1002Wheel();
-  const Profile r = make60E1Rail().calcInclined(0.025);
-  s.wheels = {w, w};
-  s.rails = {r, r};
+  // S1002 on 60E1 at 1:40, the defaults of the section.
+  WheelsetGeometrySetup s = defaultWheelsetGeometrySetup();
   s.nominal_radius_m = 0.46;
   s.table.roll_points = roll_points;
   // These tests check the table against the rigid search (test_elastic_contact the
@@ -40,7 +38,7 @@ the rotated cone slope tan(atan k + φ): on the circle that is η_top − R sin(
 z_touch grows by k per metre of lateral shift; γ = atan k. **/
 struct ConeOnCircle {
   double k = 0.05, R = 0.3;
-  WheelsetGeometrySetup setup;
+  WheelsetGeometrySetup setup = defaultWheelsetGeometrySetup();
   ConeOnCircle() {
     std::vector<double> wy, wz, ry, rz;
     for (int i = -700; i <= 600; ++i) {

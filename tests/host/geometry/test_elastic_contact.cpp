@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "geometry/geometry_config.h"
 #include "geometry/profile.h"
 #include "geometry/wheelset_geometry.h"
 
@@ -17,11 +18,8 @@ namespace polywear::geometry {
 namespace {
 
 WheelsetGeometrySetup standardSetup(TableContactPoint method) {
-  WheelsetGeometrySetup s;
-  const Profile w = makeS1002Wheel();
-  const Profile r = make60E1Rail().calcInclined(0.025);
-  s.wheels = {w, w};
-  s.rails = {r, r};
+  // S1002 on 60E1 at 1:40, the defaults of the section.
+  WheelsetGeometrySetup s = defaultWheelsetGeometrySetup();
   s.nominal_radius_m = 0.46;
   s.elastic.table_contact_point = method;
   return s;
@@ -45,7 +43,7 @@ double load() {
 TEST(ElasticContact, DefaultTableLoadIsTheReferenceStaticWheelLoad) {
   // METHOD §8: 105 kN preload per axle end and half the 3562 kg wheelset's weight.
   EXPECT_NEAR(load(), 105e3 + 0.5 * 3562.0 * 9.81, 1e-6);
-  EXPECT_EQ(WheelsetGeometrySetup{}.elastic.table_contact_point,
+  EXPECT_EQ(defaultWheelsetGeometrySetup().elastic.table_contact_point,
             TableContactPoint::VirtualPenetration);
 }
 

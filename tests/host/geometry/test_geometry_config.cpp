@@ -63,9 +63,9 @@ TEST(WheelsetGeometrySchema, FillsDefaults) {
   EXPECT_EQ(g["table"]["roll_points"], 11);
   EXPECT_EQ(g["contact_point"]["method"], "virtual_penetration");
   EXPECT_EQ(g["contact_point"]["virtual_penetration_factor"], 0.55);
-  // The schema default and the C++ default are the same static wheel load.
-  EXPECT_EQ(g["contact_point"]["table_normal_load_N"].get<double>(),
-            WheelsetGeometrySetup{}.elastic.table_normal_load_N);
+  // The default is the static wheel load of the reference wheelset (METHOD §8).
+  EXPECT_NEAR(g["contact_point"]["table_normal_load_N"].get<double>(), 105e3 + 0.5 * 3562.0 * 9.81,
+              1e-6);
   EXPECT_FALSE(g.contains("right_wheel_profile"));
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/geometry_config.h"
 #include "geometry/profile.h"
 #include "geometry/profile_io.h"
 #include "geometry/wheelset_geometry.h"
@@ -61,7 +62,7 @@ TEST(RealProfiles, SimpackRailIsThe60E1LaidAtOneInForty) {
   }
   EXPECT_LT(worst, 1e-4) << "largest normal distance " << 1e3 * worst << " mm";
   // The gauge point 14 mm below the top sits at the same distance from the top.
-  WheelsetGeometrySetup a, b;
+  WheelsetGeometrySetup a = defaultWheelsetGeometrySetup(), b = a;
   const Profile w = makeS1002Wheel();
   a.wheels = b.wheels = {w, w};
   a.rails = {file, file};

@@ -12,3 +12,7 @@ target_compile_definitions(test_model PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT
 polywear_test(test_kinematics LABELS verification heavy SOURCES test_kinematics.cpp TIMEOUT 900)
 add_dependencies(test_kinematics model_fixture_contact)
 target_compile_definitions(test_kinematics PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
+
+# The declarations of the model file, the integrator and the shared experiment sections
+# against what reaches the structs (the contact table of the reference profiles: ~1 s).
+polywear_test(test_model_configuration LABELS unit SOURCES test_model_configuration.cpp)

@@ -57,7 +57,7 @@ PeriodicGrid harmonicOor(int order, double amplitude_m, std::size_t n = 4096) {
 }
 
 IntegratorSettings fixedStep(double h) {
-  IntegratorSettings s;
+  IntegratorSettings s = defaultIntegratorSettings();
   s.method = "rk3";
   s.fixed_step_s = h;
   return s;
