@@ -40,7 +40,9 @@ const char* kModelSchema = R"json({
         "damping_lateral_N_s_per_m": {"type": "number", "minimum": 0, "default": 0, "unit": "N s/m"},
         "damping_vertical_N_s_per_m": {"type": "number", "minimum": 0, "default": 0, "unit": "N s/m"},
         "frame_follows_track": {"type": "boolean", "default": true,
-                                "description": "the frame the springs are tied to runs along the track's mean line (the average of both rails' irregularity, cross level as roll) like a bogie guided by the track; false: a straight line"}
+                                "description": "the frame the springs are tied to runs along the track's mean line (the average of both rails' irregularity, cross level as roll) like a bogie guided by the track; false: a straight line"},
+        "frame_wheelbase_m": {"type": "number", "minimum": 0, "maximum": 20, "default": 2.8, "unit": "m",
+                              "description": "with frame_follows_track: the frame heads along the chord of the mean line between this wheelset and the bogie's other wheelset this far behind, as a two-axle bogie frame does (assumed 2.8 m); 0: along the mean line's own slope at the wheelset"}
       }
     },
     "sleeper": {
@@ -156,6 +158,7 @@ VehicleModel buildVehicleModel(const Json& m) {
   v.suspension.damping_lateral_N_s_per_m = s["damping_lateral_N_s_per_m"];
   v.suspension.damping_vertical_N_s_per_m = s["damping_vertical_N_s_per_m"];
   v.suspension.frame_follows_track = s["frame_follows_track"];
+  v.suspension.frame_wheelbase_m = s["frame_wheelbase_m"];
   const Json& sl = m["sleeper"];
   v.sleeper.mass_kg = sl["mass_kg"];
   v.sleeper.ballast_stiffness_vertical_N_per_m = sl["ballast_stiffness_vertical_N_per_m"];

@@ -35,6 +35,11 @@ struct SuspensionParams {
   with the cross level as roll) instead of a straight line, as a bogie guided by the
   track does at the wavelengths of track geometry. **/
   bool frame_follows_track = true;
+  /** With frame_follows_track: the frame heads along the chord of the mean line from the
+  bogie's other wheelset, this far behind, to this one (a two-axle bogie frame cannot
+  turn with alignment waves shorter than its wheelbase); 0: along the slope at this
+  wheelset. Assumed 2.8 m (a locomotive bogie). **/
+  double frame_wheelbase_m = 2.8;
 };
 
 /** The sleeper under the wheelset, running with it, on the ballast. **/

@@ -179,15 +179,24 @@ void WheelsetSystem::Impl::frameAttachment(double t, double sigma, Vec3& pos, Ve
   inputs->rail_vertical_m[1].evaluate(x, zr, dzr);
   inputs->rail_lateral_m[0].evaluate(x, yl, dyl, ddyl);
   inputs->rail_lateral_m[1].evaluate(x, yr, dyr, ddyr);
-  // Mean line: lateral and vertical offset, its direction (yaw) and cross level (roll).
+  // Mean line: lateral and vertical offset, cross level (roll) and heading (yaw).
   const double l = p.lateral_half_spacing_m, half = rail_half_spacing;
   const double y = 0.5 * (yl + yr), z = 0.5 * (zl + zr), roll = (zl - zr) / (2.0 * half);
   const double dy = 0.5 * (dyl + dyr), dz = 0.5 * (dzl + dzr), droll = (dzl - dzr) / (2.0 * half);
-  const double ddy = 0.5 * (ddyl + ddyr);
-  const double yaw = dy;  // small angles: the line's slope
+  // Heading: the chord to the bogie's other wheelset a wheelbase behind (its yaw rate is
+  // V times the difference of the slopes at the two wheelsets over the wheelbase), or
+  // with no wheelbase the slope here (yaw rate V y″).
+  double yaw = dy, yaw_rate = 0.5 * V * (ddyl + ddyr);
+  const double w = p.frame_wheelbase_m;
+  if (w > 0.0) {
+    double yl_b = 0, dyl_b = 0, yr_b = 0, dyr_b = 0;
+    inputs->rail_lateral_m[0].evaluate(x - w, yl_b, dyl_b);
+    inputs->rail_lateral_m[1].evaluate(x - w, yr_b, dyr_b);
+    yaw = (y - 0.5 * (yl_b + yr_b)) / w;
+    yaw_rate = V * (dy - 0.5 * (dyl_b + dyr_b)) / w;
+  }
   pos += Vec3(-sigma * l * yaw, y, z + sigma * l * roll);
-  // d/dt = V d/dx; the yaw rate is V y″.
-  vel = Vec3(-sigma * l * V * ddy, V * dy, V * (dz + sigma * l * droll));
+  vel = Vec3(-sigma * l * yaw_rate, V * dy, V * (dz + sigma * l * droll));
 }
 
 void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRecord& rec) const {

@@ -143,7 +143,7 @@ void writeAtSpeedFigure(RunContext& ctx, const std::vector<std::string>& channel
   const std::vector<ProbeQuantity>& qs = responseQuantities();
   CsvTable t;
   std::vector<std::string> labels;
-  for (ProbeQuantity q : qs) labels.push_back(probeQuantityInfo(q).name);
+  for (ProbeQuantity q : qs) labels.push_back(probeQuantityInfo(q).name);  // no spaces: .dat
   t.addText("quantity", labels);
   std::vector<std::string> series;
   for (std::size_t k = 0; k < channels.size(); ++k)
@@ -156,15 +156,16 @@ void writeAtSpeedFigure(RunContext& ctx, const std::vector<std::string>& channel
       }
       const std::string name = channels[k] + "_" + kWheelNames[w];
       t.add(name + "_phase_deg", ph).add(name + "_relative_amplitude", rel);
-      series.push_back(name);
+      series.push_back((channels[k] == "oor" ? std::string("OOR, ") : std::string("rail, ")) +
+                       kWheelNames[w] + " wheel");
     }
   Figure fig("contact_phase_at_speed", 1400, 1000);
   const std::string file = fig.addData("data", t);
   std::string script =
-      "set multiplot layout 2,1 title " +
+      "set termoption noenhanced\nset multiplot layout 2,1 title " +
       gnuplotQuote("Contact responses to a harmonic of order " + std::to_string(order) + " at " +
-                   formatNumber(speed_kmh) + " km/h (" + formatNumber(std::round(frequency_Hz * 10) / 10) +
-                   " Hz)") +
+                   formatNumber(std::round(speed_kmh * 10) / 10) + " km/h (" +
+                   formatNumber(std::round(frequency_Hz * 10) / 10) + " Hz)") +
       "\nset style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 "
       "border -1\nset boxwidth 0.9\nset grid ytics\nset xtics rotate by -35 font \",9\"\n"
       "set key outside right top font \",9\"\n";

@@ -421,7 +421,7 @@ void run(RunContext& ctx) {
       const double seg_x0 = xa + 1.0 + (g.revolutions_before + settle * s) * C;
       const double seg_x1 = seg_x0 + (settle + g.revolutions + 0.5) * C;
       ExcitationSetup ss = setup;
-      ss.track_start_m = seg_x0 - 0.5;
+      ss.track_start_m = seg_x0 - 0.5 - trackNeededBehind_m(c);
       ss.track_end_m = seg_x1 + 0.5;
       g.inputs = excitations.sampleTrack(ss, c.rail_sample_step_m);
       SimulationCase cs = c;

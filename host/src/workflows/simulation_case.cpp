@@ -110,6 +110,11 @@ std::unique_ptr<model::WheelsetSystem> makeWheelsetSystem(const SimulationCase& 
                                                  host.createContact(c.contact));
 }
 
+double trackNeededBehind_m(const SimulationCase& c) {
+  const model::SuspensionParams& p = c.model.suspension;
+  return p.frame_follows_track ? p.frame_wheelbase_m : 0.0;
+}
+
 ExcitationSetup excitationSetup(const SimulationCase& c, std::uint32_t iteration,
                                 std::uint32_t segment, double x0, double x1) {
   ExcitationSetup s;
@@ -119,7 +124,7 @@ ExcitationSetup excitationSetup(const SimulationCase& c, std::uint32_t iteration
   s.nominal_wheel_radius_m = c.model.geometry->centredRollingRadius();
   s.rail_spacing_m = c.model.geometry->contactSpacing();
   s.speed_m_s = c.run.speed_m_s;
-  s.track_start_m = x0;
+  s.track_start_m = x0 - trackNeededBehind_m(c);
   s.track_end_m = x1;
   return s;
 }

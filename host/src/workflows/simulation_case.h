@@ -46,7 +46,12 @@ SimulationCase simulationCaseFrom(const Json& config);
 std::unique_ptr<model::WheelsetSystem> makeWheelsetSystem(const SimulationCase& c,
                                                           const PluginHost& host);
 
-/** The setup handed to the excitations for one realisation covering [x0, x1]. **/
+/** How far behind the wheelset the dynamics reads the track: the suspension frame heads
+along the chord to the bogie's other wheelset (VehicleModel frame_wheelbase_m). **/
+double trackNeededBehind_m(const SimulationCase& c);
+
+/** The setup handed to the excitations for one realisation covering [x0, x1], extended
+backwards by trackNeededBehind_m(c). **/
 ExcitationSetup excitationSetup(const SimulationCase& c, std::uint32_t iteration,
                                 std::uint32_t segment, double x0_m, double x1_m);
 

@@ -105,7 +105,7 @@ ProbeOutput runWheelsetProbe(const SimulationCase& c0, const PluginHost& host,
       excitationSetup(c, 0, o.segment, x_start - 1.0, x_start + V * t_end_nominal * 1.1 + 2.0);
   if (o.prepared_length_m > 0.0) {
     ExcitationSetup whole = stretch;
-    whole.track_start_m = x_track0 - 1.0;
+    whole.track_start_m = x_track0 - 1.0 - trackNeededBehind_m(c);
     whole.track_end_m = std::max(x_track0 + o.prepared_length_m, stretch.track_end_m);
     set.prepare(whole);
   } else {
