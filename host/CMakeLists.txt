@@ -23,6 +23,12 @@ target_link_libraries(polywear_mechanics PUBLIC polywear_plugin_api)
 set_target_properties(polywear_mechanics PROPERTIES EXPORT_NAME mechanics
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 polywear_warnings(polywear_mechanics)
+# FASTSIM's strip march is vectorised over the strips: its loop selects between values
+# computed everywhere, which the compiler does only when a comparison or a square root
+# may not trap or set errno. No caller reads errno or the floating-point traps; the
+# values computed are the IEEE ones either way.
+set_source_files_properties(mechanics/fastsim.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math")
 
 # --- the built-in default experiment, embedded into the program --------------------
 set(POLYWEAR_DEFAULT_EXPERIMENT ${PROJECT_SOURCE_DIR}/models/experiments/default_evolution.json)

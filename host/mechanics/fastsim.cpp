@@ -10,6 +10,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// The strip march below is written as small member functions; they must be inlined
+// into the function that runs the march, so that it can be compiled for wider vectors.
+#if defined(__GNUC__) || defined(__clang__)
+#define FASTSIM_INLINE inline __attribute__((always_inline))
+#else
+#define FASTSIM_INLINE inline
+#endif
+
 /** Normalised creepage terms of Kalker (1982): see Fastsim1982Case. **/
 struct Terms {
   double ux = 0.0;
@@ -28,42 +36,16 @@ struct Sums {
   double area = 0.0;
 };
 
-/** A sink that wants nothing per element. **/
-struct NoSink {
-  void beginStrip(std::uint32_t, std::uint32_t, double, double, double) {}
-  void element(std::uint32_t, double, double, double, double, double, double, double, double,
-               bool) {}
-  void endStrip(double, double, double, double) {}
-};
-
-/** The traction (qx, qy) of an element from the adhesion estimate (px, py): kept when it
-lies within the traction bound, else scaled back onto it (sliding). True when sliding. **/
-inline bool limitToBound(double px, double py, double bound, double& qx, double& qy) {
-  const double m2 = px * px + py * py;
-  if (m2 > bound * bound) {
-    const double k = bound / std::sqrt(m2);
-    qx = px * k;
-    qy = py * k;
-    return true;
-  }
-  qx = px;
-  qy = py;
-  return false;
-}
-
 /** One strip at y of width dy (Kalker 1982, subroutine SIM): traction at the element
 centres, marching from the leading edge; the first step is half an element. The spin
-term of qy is integrated exactly: ∫ fy x dx over a step is fy x̄ Δx, x̄ its midpoint. The
-sink also gets the half step from the last centre to the trailing edge, where the bound
-and so the traction vanish. **/
-template <class Sink>
-inline void solveStrip(const Terms& u, double y, double dy, std::uint32_t nx, std::uint32_t index,
-                       Sums& s, Sink& sink) {
+term of qy is integrated exactly: ∫ fy x dx over a step is fy x̄ Δx, x̄ its midpoint.
+Used for the non-uniform strips of calcFastsimKalker1982; calcFastsim marches many
+strips side by side (StripMarch) with the same arithmetic per element. **/
+inline void solveStrip(const Terms& u, double y, double dy, std::uint32_t nx, Sums& s) {
   const double xl2 = std::max(0.0, 1.0 - y * y);
   const double xl = std::sqrt(xl2);
   const double dx = 2.0 * xl / nx;
   const double sx = u.ux - u.fx * y;
-  sink.beginStrip(index, nx, y, dx, dy);
   double qx = 0.0, qy = 0.0, xo = xl;
   double tx = 0.0, ty = 0.0, xqy = 0.0;
   std::uint32_t nslip = 0;
@@ -74,16 +56,20 @@ inline void solveStrip(const Terms& u, double y, double dy, std::uint32_t nx, st
     const double px = qx - sx * step;
     const double py = qy - (u.uy + u.fy * xm) * step;
     const double bound = xl2 - x * x;
-    const bool slipping = limitToBound(px, py, bound, qx, qy);
-    nslip += slipping;
-    sink.element(i, x, xm, step, bound, px, py, qx, qy, slipping);
+    const double m2 = px * px + py * py;
+    qx = px;
+    qy = py;
+    if (m2 > bound * bound) {
+      const double k = bound / std::sqrt(m2);
+      qx = px * k;
+      qy = py * k;
+      ++nslip;
+    }
     tx += qx;
     ty += qy;
     xqy += x * qy;
     xo = x;
   }
-  const double step = 0.5 * dx, xm = xo - 0.5 * step;
-  sink.endStrip(xm, step, qx - sx * step, qy - (u.uy + u.fy * xm) * step);
   const double da = dx * dy;
   s.tx += tx * da;
   s.ty += ty * da;
@@ -93,80 +79,63 @@ inline void solveStrip(const Terms& u, double y, double dy, std::uint32_t nx, st
   s.area += nx * da;
 }
 
-/** The strips at +y and −y together: they share their geometry and the lateral terms,
-and solving them in one loop gives the processor two independent dependency chains
-(the traction of an element depends on the one before it through a square root and a
-division in the slip zone). Same arithmetic as solveStrip. **/
-template <class Sink>
-inline void solveStripPair(const Terms& u, double y, double dy, std::uint32_t nx,
-                           std::uint32_t upper_index, std::uint32_t lower_index, Sums& s,
-                           Sink& upper, Sink& lower) {
-  const double xl2 = std::max(0.0, 1.0 - y * y);
-  const double xl = std::sqrt(xl2);
-  const double dx = 2.0 * xl / nx;
-  const double sxu = u.ux - u.fx * y, sxl = u.ux + u.fx * y;
-  upper.beginStrip(upper_index, nx, y, dx, dy);
-  lower.beginStrip(lower_index, nx, -y, dx, dy);
-  double qxu = 0.0, qyu = 0.0, qxl = 0.0, qyl = 0.0, xo = xl;
-  double txu = 0.0, tyu = 0.0, xqyu = 0.0, txl = 0.0, tyl = 0.0, xqyl = 0.0;
-  std::uint32_t nslip = 0;
-  for (std::uint32_t i = 0; i < nx; ++i) {
-    const double x = xl - (i + 0.5) * dx;
-    const double step = xo - x;
-    const double xm = 0.5 * (xo + x);
-    const double sy = (u.uy + u.fy * xm) * step;
-    const double bound = xl2 - x * x;
-    const double pxu = qxu - sxu * step, pyu = qyu - sy;
-    const double pxl = qxl - sxl * step, pyl = qyl - sy;
-    const bool slipu = limitToBound(pxu, pyu, bound, qxu, qyu);
-    const bool slipl = limitToBound(pxl, pyl, bound, qxl, qyl);
-    nslip += slipu + slipl;
-    upper.element(i, x, xm, step, bound, pxu, pyu, qxu, qyu, slipu);
-    lower.element(i, x, xm, step, bound, pxl, pyl, qxl, qyl, slipl);
-    txu += qxu;
-    tyu += qyu;
-    xqyu += x * qyu;
-    txl += qxl;
-    tyl += qyl;
-    xqyl += x * qyl;
-    xo = x;
-  }
-  const double step = 0.5 * dx, xm = xo - 0.5 * step;
-  const double sy = (u.uy + u.fy * xm) * step;
-  upper.endStrip(xm, step, qxu - sxu * step, qyu - sy);
-  lower.endStrip(xm, step, qxl - sxl * step, qyl - sy);
-  const double da = dx * dy;
-  s.tx += (txu + txl) * da;
-  s.ty += (tyu + tyl) * da;
-  s.xqy += (xqyu + xqyl) * da;
-  s.yqx += y * (txu - txl) * da;
-  s.slip_area += nslip * da;
-  s.area += 2.0 * nx * da;
+/** The flexibility that maps the elastic slip back onto the rigid slip (fastsim.h),
+from |w|² and |w_elastic|², kept within [l_min, l_max]; branch-free so that the loops
+that call it vectorise. **/
+FASTSIM_INLINE double flexibilityOf(double w2, double we2, double l_min, double l_max) {
+  const double root = std::sqrt(w2 / we2);
+  const double L = we2 > 0.0 ? root : l_max;
+  return std::min(std::max(L, l_min), l_max);
 }
 
-/** Everything the SI solution needs per element: the slip velocity, the frictional
-power and, when asked for, the patch fields.
+/** The strips of calcFastsim, marched side by side: the traction of an element depends
+on the one before it in its strip through a square root and a division in the slip
+zone, so one strip at a time is bound by the latency of that chain. Marching a block
+of strips element column by element column gives the processor independent work in
+every column, and the inner loop over the strips, written without branches (the
+bound and the flexibility are evaluated everywhere and selected), is vectorised.
+The arithmetic per element is that of solveStrip, in the same order, and the totals
+are combined strip pair by strip pair as before, so the forces do not depend on how
+the strips are blocked.
 
-A step runs from one element centre to the next (the first from the leading edge, the
-last to the trailing edge, both half an element long). Its slip is
-s = V L τ0 (q − q*)/(a Δx) (fastsim.h) and its frictional power per unit length
-−τ̄·s, τ̄ the mean of the tractions at its two ends: then Σ τ̄·Δq telescopes to zero
-along a strip (the traction vanishes at both edges) and the total power obeys the
+Strip layout: lane 2p is the strip at y = 1 − (p + ½)dy (strip index ny − 1 − p),
+lane 2p + 1 the one at −y (index p); for odd ny the middle strip (y = 0) is the last
+lane of the last block. Pairs share their geometry, as in Kalker's SIM loop.
+
+Slip velocity and frictional power (fastsim.h). A step runs from one element centre to
+the next (the first from the leading edge, the last to the trailing edge, both half an
+element long). Its slip is s = V L τ0 (q − q*)/(a Δx) and its frictional power per unit
+length −τ̄·s, τ̄ the mean of the tractions at its two ends: then Σ τ̄·Δq telescopes to
+zero along a strip (the traction vanishes at both edges) and the total power obeys the
 discrete energy balance of the simplified theory, −V(Fx ξ + Fy η + Mz φ) for a single
-flexibility. Pairing the step slip with the end traction instead misses or doubles
-the energy released where the traction falls to zero at the trailing edge.
+flexibility. Pairing the step slip with the end traction instead misses or doubles the
+energy released where the traction falls to zero at the trailing edge. In adhesion
+q = q*, so the step's slip and power vanish exactly.
 
 Each element covers the second half of the step ending at its centre and the first
 half of the next one, so its power density P is the mean of the two. The slip velocity
-reported for the element is opposite to its traction τ with magnitude P/|τ|: the slip
-that does the element's frictional work, so that Σ −τ·s ΔA over the fields equals the
-frictional power and, in the slip zone where |τ| = μp, p|s| is the work over μ (what an
+reported for it is opposite to its traction τ with magnitude P/|τ|: the slip that does
+the element's frictional work, so that Σ −τ·s ΔA over the fields equals the frictional
+power and, in the slip zone where |τ| = μp, p|s| is the work over μ (what an
 Archard-type wear law integrates). Where τ = 0 it is the mean slip of the two steps. **/
-class PhysicalSink {
+class StripMarch {
  public:
-  PhysicalSink(const FastsimInput& in, const FastsimFlexibilities& L, double p0,
-               PatchBuffer* fields)
-      : a_(in.a_m),
+  /** Strips marched together: the state of a block lives on the stack. **/
+  static constexpr std::uint32_t kLanes = 64;
+
+ private:
+  /** The state of the march and the strip totals, per lane. **/
+  struct LaneState {
+    double qx[kLanes], qy[kLanes], xo[kLanes];
+    double tx[kLanes], ty[kLanes], xqy[kLanes], nslip[kLanes];
+    double step_power[kLanes], power[kLanes];
+  };
+
+ public:
+  StripMarch(const FastsimInput& in, const FastsimFlexibilities& L, const Terms& u, double p0,
+             double tau0, std::uint32_t nx, std::uint32_t ny, PatchBuffer* fields)
+      : u_(u),
+        a_(in.a_m),
         b_(in.b_m),
         xi_(in.creepage.longitudinal),
         eta_(in.creepage.lateral),
@@ -177,115 +146,312 @@ class PhysicalSink {
         l_min_(std::min({L.L1_m_per_Pa, L.L2_m_per_Pa, L.L3_m_per_Pa})),
         l_max_(std::max({L.L1_m_per_Pa, L.L2_m_per_Pa, L.L3_m_per_Pa})),
         p0_(p0),
-        tau0_(in.material.friction_coefficient * p0),
+        tau0_(tau0),
         speed_(in.speed_m_s),
+        nx_(nx),
+        ny_(ny),
+        dy_(2.0 / ny),
         fields_(fields) {}
 
-  void beginStrip(std::uint32_t index, std::uint32_t nx, double y, double dx, double dy) {
-    y_ = y;
-    dx_ = dx;
-    dxdy_ = dx * dy;
-    slip_scale_ = speed_ * tau0_ / (a_ * dx);
-    wx_ = xi_ - phi_ * b_ * y;
-    wx_elastic_ = xi_ * inv_l1_ - phi_ * b_ * y * inv_l3_;
-    if (phi_ == 0.0)
-      strip_flexibility_ = flexibilityOf(
-          wx_ * wx_ + eta_ * eta_, wx_elastic_ * wx_elastic_ + eta_ * inv_l2_ * eta_ * inv_l2_);
-    if (fields_) strip_ = fields_->elements + static_cast<std::size_t>(index) * nx;
-    have_previous_ = false;
-    qx_before_ = qy_before_ = 0.0;
-  }
-
-  void element(std::uint32_t i, double x, double xm, double step, double bound, double px,
-               double py, double qx, double qy, bool slipping) {
-    Step s = stepOf(xm, step, qx, qy, px, py);
-    if (have_previous_) finishPrevious(s);
-    prev_ = {i, x, bound, qx, qy, s, slipping};
-    have_previous_ = true;
-    qx_before_ = qx;
-    qy_before_ = qy;
-  }
-
-  void endStrip(double xm, double step, double px, double py) {
-    const Step s = stepOf(xm, step, 0.0, 0.0, px, py);
-    if (have_previous_) finishPrevious(s);
+  /** Marches every strip; the totals go to `s`, the frictional power to power(). **/
+  FASTSIM_INLINE void run(Sums& s) {
+    const std::uint32_t pairs = ny_ / 2, pairs_per_block = kLanes / 2;
+    for (std::uint32_t first = 0; first < pairs || (first == pairs && ny_ % 2 == 1);
+         first += pairs_per_block) {
+      const std::uint32_t count = std::min(pairs - std::min(first, pairs), pairs_per_block);
+      const bool middle = first + count == pairs && ny_ % 2 == 1 && 2 * count < kLanes;
+      setUp(first, count, middle);
+      if (phi_ != 0.0)
+        march<true>();
+      else
+        march<false>();
+      collect(count, middle, s);
+      if (middle) break;
+    }
   }
 
   /** Σ −τ·s ΔA in W. **/
-  double power() const { return power_ * a_ * b_; }
+  double power() const { return power_upper_ * a_ * b_ + power_lower_ * a_ * b_; }
 
  private:
-  struct Step {
-    double sx = 0.0, sy = 0.0;  ///< slip velocity
-    double power = 0.0;         ///< −τ̄·s per unit traction scale τ0
-  };
-  struct Pending {
-    std::uint32_t i;
-    double x, bound, qx, qy;
-    Step step;  ///< the step ending at the centre
-    bool slipping;
-  };
-
-  /** The step ending at traction (qx, qy) whose predictor was (px, py). **/
-  Step stepOf(double xm, double step, double qx, double qy, double px, double py) const {
-    Step s;
-    const double dqx = qx - px, dqy = qy - py;
-    if (dqx == 0.0 && dqy == 0.0) return s;
-    double L = strip_flexibility_;
-    if (phi_ != 0.0) {
-      // Flexibility that maps the elastic slip back onto the rigid slip (fastsim.h).
-      const double wy = eta_ + phi_ * a_ * xm;
-      const double wy_elastic = eta_ * inv_l2_ + phi_ * a_ * xm * inv_l3_;
-      L = flexibilityOf(wx_ * wx_ + wy * wy, wx_elastic_ * wx_elastic_ + wy_elastic * wy_elastic);
+  /** Lays out the lanes of pairs first .. first + count − 1 (and the middle strip); the
+  two strips of a pair share their geometry. **/
+  FASTSIM_INLINE void setUp(std::uint32_t first, std::uint32_t count, bool middle) {
+    lanes_ = 2 * count + (middle ? 1 : 0);
+    sliding_ = 0;
+    for (std::uint32_t p = 0; p < count; ++p) {
+      const double y = 1.0 - (first + p + 0.5) * dy_;
+      setPair(2 * p, y, ny_ - 1 - (first + p), first + p);
     }
-    // Steps are a full element long but for the first and the last, half an element.
-    const double scale = step < 0.75 * dx_ ? 2.0 * L * slip_scale_ : L * slip_scale_;
-    s.sx = scale * dqx;
-    s.sy = scale * dqy;
-    s.power = -0.5 * ((qx_before_ + qx) * s.sx + (qy_before_ + qy) * s.sy);
-    return s;
+    if (middle) setPair(2 * count, 0.0, ny_ / 2, ny_);
   }
 
-  double flexibilityOf(double w2, double we2) const {
-    const double L = we2 > 0.0 ? std::sqrt(w2 / we2) : l_max_;
-    return std::min(std::max(L, l_min_), l_max_);
-  }
-
-  void finishPrevious(const Step& next) {
-    const Pending& e = prev_;
-    const double power = 0.5 * (e.step.power + next.power);  // per unit τ0
-    power_ += tau0_ * power * dxdy_;
-    if (!fields_) return;
-    double sx = 0.5 * (e.step.sx + next.sx), sy = 0.5 * (e.step.sy + next.sy);
-    const double q2 = e.qx * e.qx + e.qy * e.qy;
-    if (q2 > 0.0 && (sx != 0.0 || sy != 0.0)) {
-      const double k = -power / q2;  // s = −τ̂ P/|τ|, in units of τ0 q
-      sx = k * e.qx;
-      sy = k * e.qy;
+  /** Lanes l (the strip at y, index `upper`) and l + 1 (the strip at −y, index `lower`;
+  none when lower = ny). **/
+  FASTSIM_INLINE void setPair(std::uint32_t l, double y, std::uint32_t upper, std::uint32_t lower) {
+    const double xl2 = std::max(0.0, 1.0 - y * y);
+    const double xl = std::sqrt(xl2);
+    const double dx = 2.0 * xl / nx_;
+    const double dxdy = dx * dy_, slip_scale = speed_ * tau0_ / (a_ * dx);
+    for (std::uint32_t m = l; m < l + (lower < ny_ ? 2 : 1); ++m) {
+      const double y_strip = m == l ? y : -y;
+      y_[m] = y_strip;
+      xl_[m] = xl;
+      xl2_[m] = xl2;
+      dx_[m] = dx;
+      sx_[m] = u_.ux - u_.fx * y_strip;
+      LaneState& st = state_[0];
+      st.qx[m] = st.qy[m] = 0.0;
+      st.xo[m] = xl;
+      st.tx[m] = st.ty[m] = st.xqy[m] = st.nslip[m] = 0.0;
+      st.step_power[m] = st.power[m] = 0.0;
+      dxdy_[m] = dxdy;
+      slip_scale_[m] = slip_scale;
+      const double wx = xi_ - phi_ * b_ * y_strip;
+      const double wx_elastic = xi_ * inv_l1_ - phi_ * b_ * y_strip * inv_l3_;
+      wx2_[m] = wx * wx;
+      wx_elastic2_[m] = wx_elastic * wx_elastic;
+      if (phi_ == 0.0)
+        strip_flexibility_[m] =
+            flexibilityOf(wx2_[m] + eta_ * eta_, wx_elastic2_[m] + eta_ * inv_l2_ * eta_ * inv_l2_,
+                          l_min_, l_max_);
+      strip_[m] = m == l ? upper : lower;
     }
-    PatchElement& f = strip_[e.i];
-    f.x_m = a_ * e.x;
-    f.y_m = b_ * y_;
-    f.area_m2 = a_ * b_ * dxdy_;
-    f.pressure_Pa = p0_ * e.bound;
-    f.traction_x_Pa = tau0_ * e.qx;
-    f.traction_y_Pa = tau0_ * e.qy;
-    f.slip_velocity_x_m_s = sx;
-    f.slip_velocity_y_m_s = sy;
-    f.slipping = e.slipping ? 1u : 0u;
   }
 
-  double a_, b_, xi_, eta_, phi_;
-  double inv_l1_, inv_l2_, inv_l3_, l_min_, l_max_;
-  double p0_, tau0_, speed_;
-  PatchBuffer* fields_;
-  PatchElement* strip_ = nullptr;
-  double y_ = 0.0, dx_ = 0.0, dxdy_ = 0.0, slip_scale_ = 0.0, strip_flexibility_ = 0.0;
-  double wx_ = 0.0, wx_elastic_ = 0.0;
-  double qx_before_ = 0.0, qy_before_ = 0.0;
-  double power_ = 0.0;
-  Pending prev_{};
-  bool have_previous_ = false;
+  template <bool Spin>
+  FASTSIM_INLINE void march() {
+    if (fields_)
+      marchColumns<Spin, true>();
+    else
+      marchColumns<Spin, false>();
+  }
+
+  /** Column i reads the state of the lanes from state_[i % 2] and writes the next one
+  to the other, so that the two never alias. **/
+  template <bool Spin, bool Fields>
+  FASTSIM_INLINE void marchColumns() {
+    column<true, Spin, Fields, 0>(0);
+    std::uint32_t i = 1;
+    for (; i + 1 < nx_; i += 2) {
+      column<false, Spin, Fields, 1>(i);
+      column<false, Spin, Fields, 0>(i + 1);
+    }
+    if (i < nx_) column<false, Spin, Fields, 1>(i);
+    trailingEdge<Spin, Fields>(state_[nx_ % 2]);
+  }
+
+  /** Element i of every lane. The step into the first element is half an element long,
+  and no element is finished by it.
+
+  The slip zone covers a few elements at the trailing end of most strips, and more of
+  the outer ones (the lanes of the first pairs). Every lane is first advanced as if it
+  adhered: the traction is the predictor and the step dissipates nothing, exactly what
+  the full arithmetic gives there. Then the lanes up to the last one that slips are
+  advanced again with the traction bound, the flexibility and the step power, a square
+  root and a division each, from the same state. **/
+  template <bool First, bool Spin, bool Fields, unsigned From>
+  FASTSIM_INLINE void column(std::uint32_t i) {
+    const LaneState& o = state_[From];
+    LaneState& w = state_[1 - From];
+    const double centre = i + 0.5;
+    const double uy = u_.uy, fy = u_.fy, tau0 = tau0_;
+    const std::uint32_t n = lanes_;
+    if (2 * sliding_ > n) {
+      // Most of the previous column slid: so will this one, and the adhesion pass
+      // would mostly be done again.
+      sliding_ = slipZone<First, Spin, Fields>(i, n, o, w);
+      return;
+    }
+    for (std::uint32_t l = 0; l < n; ++l) {
+      const double x = xl_[l] - centre * dx_[l];
+      const double step = o.xo[l] - x;
+      const double xm = 0.5 * (o.xo[l] + x);
+      const double px = o.qx[l] - sx_[l] * step;
+      const double py = o.qy[l] - (uy + fy * xm) * step;
+      const double bound = xl2_[l] - x * x;
+      slipping_[l] = px * px + py * py > bound * bound ? 1.0 : 0.0;
+      w.power[l] =
+          First ? o.power[l] : o.power[l] + tau0 * (0.5 * (o.step_power[l] + 0.0)) * dxdy_[l];
+      w.step_power[l] = 0.0;
+      w.qx[l] = px;
+      w.qy[l] = py;
+      w.tx[l] = o.tx[l] + px;
+      w.ty[l] = o.ty[l] + py;
+      w.xqy[l] = o.xqy[l] + x * py;
+      w.nslip[l] = o.nslip[l];
+      w.xo[l] = x;
+      if (Fields) keep(l, i, x, bound, px, py, 0.0, 0.0, 0.0, false);
+    }
+    std::uint32_t sliding = n;  // 1 + the last lane that slips
+    while (sliding > 0 && slipping_[sliding - 1] == 0.0) --sliding;
+    sliding_ = sliding;
+    // Whole vectors of lanes: the loop then ends where the compiler expects it to.
+    sliding = std::min(n, (sliding + 3) & ~3u);
+    if (sliding > 0) slipZone<First, Spin, Fields>(i, sliding, o, w);
+  }
+
+  /** Lanes [0, end) of column i from the state o to w, with the full arithmetic. **/
+  template <bool First, bool Spin, bool Fields>
+  FASTSIM_INLINE std::uint32_t slipZone(std::uint32_t i, std::uint32_t end, const LaneState& o,
+                                        LaneState& w) {
+    double slipping_lanes = 0.0;
+    const double centre = i + 0.5;
+    const double uy = u_.uy, fy = u_.fy, l_min = l_min_, l_max = l_max_;
+    const double eta = eta_, phia = phi_ * a_, eta_l2 = eta_ * inv_l2_, inv_l3 = inv_l3_;
+    const double tau0 = tau0_;
+    for (std::uint32_t l = 0; l < end; ++l) {
+      const double x = xl_[l] - centre * dx_[l];
+      const double step = o.xo[l] - x;
+      const double xm = 0.5 * (o.xo[l] + x);
+      const double px = o.qx[l] - sx_[l] * step;
+      const double py = o.qy[l] - (uy + fy * xm) * step;
+      const double bound = xl2_[l] - x * x;
+      const double m2 = px * px + py * py;
+      const bool slipping = m2 > bound * bound;
+      const double limit = bound / std::sqrt(m2);
+      const double k = slipping ? limit : 1.0;
+      const double qx = px * k, qy = py * k;
+      const double wy = eta + phia * xm;
+      const double wy_elastic = eta_l2 + phia * xm * inv_l3;
+      const double L = Spin ? flexibilityOf(wx2_[l] + wy * wy,
+                                            wx_elastic2_[l] + wy_elastic * wy_elastic, l_min, l_max)
+                            : strip_flexibility_[l];
+      const double scale = First ? 2.0 * L * slip_scale_[l] : L * slip_scale_[l];
+      const double ssx = scale * (qx - px), ssy = scale * (qy - py);
+      const double p = -0.5 * ((o.qx[l] + qx) * ssx + (o.qy[l] + qy) * ssy);
+      w.power[l] =
+          First ? o.power[l] : o.power[l] + tau0 * (0.5 * (o.step_power[l] + p)) * dxdy_[l];
+      w.step_power[l] = p;
+      w.qx[l] = qx;
+      w.qy[l] = qy;
+      w.tx[l] = o.tx[l] + qx;
+      w.ty[l] = o.ty[l] + qy;
+      w.xqy[l] = o.xqy[l] + x * qy;
+      w.nslip[l] = o.nslip[l] + (slipping ? 1.0 : 0.0);
+      w.xo[l] = x;
+      slipping_lanes += slipping ? 1.0 : 0.0;
+      if (Fields) keep(l, i, x, bound, qx, qy, ssx, ssy, p, slipping);
+    }
+    return static_cast<std::uint32_t>(slipping_lanes);
+  }
+
+  /** What finishFields() needs of element i of lane l, kept in its patch element until
+  the step out of it is known. **/
+  FASTSIM_INLINE void keep(std::uint32_t l, std::uint32_t i, double x, double bound, double qx,
+                           double qy, double ssx, double ssy, double p, bool slipping) {
+    PatchElement& f = fields_->elements[static_cast<std::size_t>(strip_[l]) * nx_ + i];
+    f.x_m = x;
+    f.pressure_Pa = bound;
+    f.traction_x_Pa = qx;
+    f.traction_y_Pa = qy;
+    f.slip_velocity_x_m_s = ssx;
+    f.slip_velocity_y_m_s = ssy;
+    f.area_m2 = p;
+    f.slipping = slipping ? 1u : 0u;
+  }
+
+  /** The half step from the last centre to the trailing edge, where the bound and so
+  the traction vanish: it finishes the last element. **/
+  template <bool Spin, bool Fields>
+  FASTSIM_INLINE void trailingEdge(LaneState& st) {
+    const double uy = u_.uy, fy = u_.fy, l_min = l_min_, l_max = l_max_;
+    const double eta = eta_, phia = phi_ * a_, eta_l2 = eta_ * inv_l2_, inv_l3 = inv_l3_;
+    const double tau0 = tau0_;
+    for (std::uint32_t l = 0; l < lanes_; ++l) {
+      const double step = 0.5 * dx_[l], xm = st.xo[l] - 0.5 * step;
+      const double px = st.qx[l] - sx_[l] * step;
+      const double py = st.qy[l] - (uy + fy * xm) * step;
+      const double wy = eta + phia * xm;
+      const double wy_elastic = eta_l2 + phia * xm * inv_l3;
+      const double L = Spin ? flexibilityOf(wx2_[l] + wy * wy,
+                                            wx_elastic2_[l] + wy_elastic * wy_elastic, l_min, l_max)
+                            : strip_flexibility_[l];
+      const double scale = 2.0 * L * slip_scale_[l];
+      const double ssx = scale * (0.0 - px), ssy = scale * (0.0 - py);
+      const double p = -0.5 * ((st.qx[l] + 0.0) * ssx + (st.qy[l] + 0.0) * ssy);
+      st.power[l] += tau0 * (0.5 * (st.step_power[l] + p)) * dxdy_[l];
+      if (Fields) finishFields(l, ssx, ssy, p);
+    }
+  }
+
+  /** Turns what column() kept of lane l into the patch fields, the step out of the
+  last element being (sx, sy, power). **/
+  FASTSIM_INLINE void finishFields(std::uint32_t l, double sx_end, double sy_end,
+                                   double power_end) {
+    PatchElement* strip = fields_->elements + static_cast<std::size_t>(strip_[l]) * nx_;
+    const double y = b_ * y_[l], area = a_ * b_ * dxdy_[l];
+    for (std::uint32_t i = 0; i < nx_; ++i) {
+      PatchElement& e = strip[i];
+      const bool last = i + 1 == nx_;
+      const double next_sx = last ? sx_end : strip[i + 1].slip_velocity_x_m_s;
+      const double next_sy = last ? sy_end : strip[i + 1].slip_velocity_y_m_s;
+      const double next_power = last ? power_end : strip[i + 1].area_m2;
+      const double power = 0.5 * (e.area_m2 + next_power);  // per unit τ0
+      double sx = 0.5 * (e.slip_velocity_x_m_s + next_sx);
+      double sy = 0.5 * (e.slip_velocity_y_m_s + next_sy);
+      const double qx = e.traction_x_Pa, qy = e.traction_y_Pa;
+      const double q2 = qx * qx + qy * qy;
+      if (q2 > 0.0 && (sx != 0.0 || sy != 0.0)) {
+        const double k = -power / q2;  // s = −τ̂ P/|τ|, in units of τ0 q
+        sx = k * qx;
+        sy = k * qy;
+      }
+      e.x_m = a_ * e.x_m;
+      e.y_m = y;
+      e.area_m2 = area;
+      e.pressure_Pa = p0_ * e.pressure_Pa;
+      e.traction_x_Pa = tau0_ * qx;
+      e.traction_y_Pa = tau0_ * qy;
+      e.slip_velocity_x_m_s = sx;
+      e.slip_velocity_y_m_s = sy;
+    }
+  }
+
+  /** Adds the block's strip totals to `s` pair by pair, as Kalker's SIM loop does. **/
+  FASTSIM_INLINE void collect(std::uint32_t count, bool middle, Sums& s) {
+    const LaneState& st = state_[nx_ % 2];
+    for (std::uint32_t p = 0; p < count; ++p) {
+      const std::uint32_t up = 2 * p, lo = 2 * p + 1;
+      const double da = dx_[up] * dy_;
+      s.tx += (st.tx[up] + st.tx[lo]) * da;
+      s.ty += (st.ty[up] + st.ty[lo]) * da;
+      s.xqy += (st.xqy[up] + st.xqy[lo]) * da;
+      s.yqx += y_[up] * (st.tx[up] - st.tx[lo]) * da;
+      s.slip_area += (st.nslip[up] + st.nslip[lo]) * da;
+      s.area += 2.0 * nx_ * da;
+      power_upper_ += st.power[up];
+      power_lower_ += st.power[lo];
+    }
+    if (middle) {
+      const std::uint32_t m = 2 * count;
+      const double da = dx_[m] * dy_;
+      s.tx += st.tx[m] * da;
+      s.ty += st.ty[m] * da;
+      s.xqy += st.xqy[m] * da;
+      s.yqx += y_[m] * st.tx[m] * da;
+      s.slip_area += st.nslip[m] * da;
+      s.area += nx_ * da;
+      power_upper_ += st.power[m];
+    }
+  }
+
+  const Terms u_;
+  const double a_, b_, xi_, eta_, phi_;
+  const double inv_l1_, inv_l2_, inv_l3_, l_min_, l_max_;
+  const double p0_, tau0_, speed_;
+  const std::uint32_t nx_, ny_;
+  const double dy_;
+  PatchBuffer* const fields_;
+  std::uint32_t lanes_ = 0;
+  std::uint32_t sliding_ = 0;  ///< slipping lanes (or 1 + the last) in the last column
+  double power_upper_ = 0.0, power_lower_ = 0.0;
+  // Per lane: geometry, slip and power terms.
+  double y_[kLanes], xl_[kLanes], xl2_[kLanes], dx_[kLanes], sx_[kLanes];
+  double dxdy_[kLanes], slip_scale_[kLanes], wx2_[kLanes], wx_elastic2_[kLanes];
+  double strip_flexibility_[kLanes], slipping_[kLanes];
+  LaneState state_[2];
+  std::uint32_t strip_[kLanes];
 };
 
 /** Σ over the grid of (1 − x² − y²) ΔA in closed form: per strip the midpoint sum of
@@ -299,6 +465,39 @@ double gridPressureIntegral(std::uint32_t nx, std::uint32_t ny) {
     sum += xl2 * std::sqrt(xl2);
   }
   return 2.0 * sum * dy * (2.0 / 3.0 + 1.0 / (3.0 * double(nx) * nx));
+}
+
+/** gridPressureIntegral of the grid last used on this thread: the dynamics solves every
+contact on the same grid. **/
+double cachedGridPressureIntegral(std::uint32_t nx, std::uint32_t ny) {
+  struct Cached {
+    std::uint32_t nx = 0, ny = 0;
+    double value = 0.0;
+  };
+  thread_local Cached cached;
+  if (cached.nx != nx || cached.ny != ny) cached = {nx, ny, gridPressureIntegral(nx, ny)};
+  return cached.value;
+}
+
+// On x86-64 the march is compiled a second time for AVX2 (four strips per instruction
+// instead of two) and chosen at run time. AVX2 without FMA rounds every operation as
+// SSE2 does, so the two give the same bits.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define FASTSIM_AVX2 1
+__attribute__((target("avx2"))) void runStripMarchAvx2(StripMarch& march, Sums& s) {
+  march.run(s);
+}
+#endif
+
+void runStripMarch(StripMarch& march, Sums& s) {
+#ifdef FASTSIM_AVX2
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    runStripMarchAvx2(march, s);
+    return;
+  }
+#endif
+  march.run(s);
 }
 
 void requireGrid(const FastsimOptions& o, PatchBuffer* fields) {
@@ -371,7 +570,7 @@ FastsimResult calcFastsim(const FastsimInput& in, const KalkerCoefficients& k,
 
   const std::uint32_t nx = options.nx, ny = options.ny;
   const double p0 = options.pressure == FastsimPressure::Grid
-                        ? N / (a * b * gridPressureIntegral(nx, ny))
+                        ? N / (a * b * cachedGridPressureIntegral(nx, ny))
                         : 2.0 * N / (kPi * a * b);
   r.max_pressure_Pa = p0;
   const FastsimFlexibilities L = calcFastsimFlexibilities(a, b, G, k);
@@ -411,11 +610,8 @@ FastsimResult calcFastsim(const FastsimInput& in, const KalkerCoefficients& k,
   u.fy = a * a * c.spin_1_per_m / (L.L3_m_per_Pa * tau0);
 
   Sums s;
-  PhysicalSink upper(in, L, p0, fields), lower(in, L, p0, fields);
-  const double dy = 2.0 / ny;
-  for (std::uint32_t j = 0; j < ny / 2; ++j)
-    solveStripPair(u, 1.0 - (j + 0.5) * dy, dy, nx, ny - 1 - j, j, s, upper, lower);
-  if (ny % 2 == 1) solveStrip(u, 0.0, dy, nx, ny / 2, s, upper);
+  StripMarch march(in, L, u, p0, tau0, nx, ny, fields);
+  runStripMarch(march, s);
   if (fields) fields->count = static_cast<std::size_t>(nx) * ny;
 
   const double scale = tau0 * a * b;
@@ -423,7 +619,7 @@ FastsimResult calcFastsim(const FastsimInput& in, const KalkerCoefficients& k,
   r.force_lateral_N = scale * s.ty;
   r.spin_moment_Nm = scale * (a * s.xqy - b * s.yqx);
   r.slip_area_fraction = s.area > 0.0 ? s.slip_area / s.area : 0.0;
-  r.frictional_power_W = upper.power() + lower.power();
+  r.frictional_power_W = march.power();
   return r;
 }
 
@@ -432,11 +628,9 @@ Fastsim1982Result calcFastsimKalker1982(const Fastsim1982Case& c) {
   if (!(c.tol > 0.0)) throw std::invalid_argument("tol must be > 0");
   const Terms u{c.ux, c.uy, c.fx, c.fy};
   Sums s;
-  NoSink sink;
   if (std::abs(c.ux) > std::abs(c.fx) || std::abs(c.uy) > std::abs(c.fy)) {
     const double dy = 2.0 / c.my;
-    for (std::uint32_t j = 0; j < c.my; ++j)
-      solveStrip(u, -1.0 + (j + 0.5) * dy, dy, c.mx, j, s, sink);
+    for (std::uint32_t j = 0; j < c.my; ++j) solveStrip(u, -1.0 + (j + 0.5) * dy, dy, c.mx, s);
   } else {
     // The longitudinal slip ux − fx y changes sign at y = ux/fx: strips end on that line
     // from both sides, and the one next to it is refined (Kalker 1982).
@@ -445,17 +639,19 @@ Fastsim1982Result calcFastsimKalker1982(const Fastsim1982Case& c) {
       const double width = 1.0 - yc * side;
       const int n = static_cast<int>(std::floor(width * c.my / 2.0)) + 1;
       double dy = width / n;
-      for (int j = 0; j + 1 < n; ++j)
-        solveStrip(u, side * (1.0 - (j + 0.5) * dy), dy, c.mx, 0, s, sink);
+      for (int j = 0; j + 1 < n; ++j) solveStrip(u, side * (1.0 - (j + 0.5) * dy), dy, c.mx, s);
       const double near = yc * side;
       while (c.tol < dy / 2.0) {
         dy /= 2.0;
-        solveStrip(u, side * (near + 1.5 * dy), dy, c.mx, 0, s, sink);
+        solveStrip(u, side * (near + 1.5 * dy), dy, c.mx, s);
       }
-      solveStrip(u, side * (near + 0.5 * dy), dy, c.mx, 0, s, sink);
+      solveStrip(u, side * (near + 0.5 * dy), dy, c.mx, s);
     }
   }
   return {2.0 * s.tx / kPi, 2.0 * s.ty / kPi};
 }
 
 }  // namespace polywear::mechanics
+
+#undef FASTSIM_INLINE
+#undef FASTSIM_AVX2
