@@ -3,7 +3,7 @@
 # tree, run alternately in the same session, side by side with their ratio.
 #
 #   bench/compare_with.sh b26140c                        # bench_model and bench_contact
-#   bench/compare_with.sh -n 5 main bench_contact
+#   bench/compare_with.sh -n 5 -m main bench_contact
 #   bench/compare_with.sh HEAD~3 bench_model bench_evolution
 #
 # REV is checked out as a detached `git worktree` in the cache folder
@@ -13,7 +13,9 @@
 # is a Release build (it is configured when missing), else in ./build-release.
 #
 # Each round runs REV's program, then the current one, so that whatever else the machine
-# is doing hits both alike; a figure is the median over the rounds (-n, default 3).
+# is doing hits both alike; a figure is the best (lowest) over the rounds (-n, default
+# 3), or their median with -m. On a shared machine the lowest is the steadier of the two:
+# other work only ever adds time (every figure printed so far is a time or a count).
 # Programs built on Google Benchmark (bench_contact, ...) report the CPU time of each
 # case; the plain programs (bench_model, bench_evolution, ...) report every output line
 # of the form "text: NUMBER unit ...", named by its text (numbers in the text shown as #).
@@ -24,14 +26,16 @@
 set -euo pipefail
 
 usage() {
-  sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'
+  awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"
   exit 2
 }
 
 rounds=3
+statistic=best
 while [[ $# -gt 0 ]]; do
   case "$1" in
     -n) rounds="${2:?-n needs a number}"; shift 2 ;;
+    -m) statistic=median; shift ;;
     -h|--help) usage ;;
     --) shift; break ;;
     -*) echo "compare_with.sh: unknown option $1" >&2; usage ;;
@@ -171,11 +175,12 @@ for bench in "${benches[@]}"; do
     awk -F'\t' -v s=new '{ printf "%s\t%d\t%s\t%s\t%s\n", s, NR, $1, $2, $3 }' "$tmp/n" >>"$tmp/$bench.all"
   done
   echo
-  echo "$bench: $short against $label_new, $rounds alternating rounds, median of each figure"
-  awk -F'\t' -v old="$short" -v new="$label_new" '
+  echo "$bench: $short against $label_new, $rounds alternating rounds, $statistic of each figure"
+  awk -F'\t' -v old="$short" -v new="$label_new" -v statistic="$statistic" '
     function median(list,   n, a, i, j, t) {
       n = split(list, a, " ")
       for (i = 2; i <= n; ++i) { t = a[i] + 0; for (j = i - 1; j >= 1 && a[j] + 0 > t; --j) a[j + 1] = a[j]; a[j + 1] = t }
+      if (statistic == "best") return a[1]
       return n % 2 ? a[(n + 1) / 2] : 0.5 * (a[n / 2] + a[n / 2 + 1])
     }
     {
