@@ -92,8 +92,9 @@ FASTSIM_INLINE double flexibilityOf(double w2, double we2, double l_min, double 
 on the one before it in its strip through a square root and a division in the slip
 zone, so one strip at a time is bound by the latency of that chain. Marching a block
 of strips element column by element column gives the processor independent work in
-every column, and the inner loop over the strips, written without branches (the
-bound and the flexibility are evaluated everywhere and selected), is vectorised.
+every column, and the inner loops over the strips, written without branches (where
+they are needed at all, the bound and the flexibility are evaluated in every strip and
+selected), are vectorised; see column() for where they are not needed.
 The arithmetic per element is that of solveStrip, in the same order, and the totals
 are combined strip pair by strip pair as before, so the forces do not depend on how
 the strips are blocked.
