@@ -151,7 +151,7 @@ run_once() {
         head = substr($0, 1, i - 1); tail = substr($0, i + 2)
         if (!match(tail, /^-?[0-9.]+([eE][-+]?[0-9]+)?/)) next
         value = substr(tail, 1, RLENGTH); rest = substr(tail, RLENGTH + 1)
-        sub(/^ +/, "", rest); split(rest, w, /[ ;,()]/); unit = w[1]
+        sub(/^ +/, "", rest); sub(/[;,(].*$/, "", rest); sub(/ +$/, "", rest); unit = rest
         gsub(/-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?/, "#", head)
         if (length(head) > 70) head = "…" substr(head, length(head) - 68)
         printf "%s\t%s\t%s\n", head, value, unit
@@ -195,7 +195,7 @@ for bench in "${benches[@]}"; do
         o = (("old", k) in vals) ? median(vals["old", k]) : ""
         n = (("new", k) in vals) ? median(vals["new", k]) : ""
         ratio = (o != "" && n != "" && n + 0 != 0) ? sprintf("%8.2fx", o / n) : "        -"
-        printf "  %-72s %14s %14s %9s\n", k " (" unit[k] ")", o == "" ? "-" : sprintf("%.4g", o),
+        printf "  %-72s %14s %14s %9s\n", unit[k] == "" ? k : k " (" unit[k] ")", o == "" ? "-" : sprintf("%.4g", o),
                n == "" ? "-" : sprintf("%.4g", n), ratio
       }
     }' "$tmp/$bench.all"
