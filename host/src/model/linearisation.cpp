@@ -76,7 +76,8 @@ LinearisedSystem calcLinearisation(const WheelsetSystem& system, const State& s0
 
 std::vector<Mode> calcModes(const LinearisedSystem& lin) {
   Eigen::EigenSolver<Eigen::MatrixXd> solver(lin.A, true);
-  if (solver.info() != Eigen::Success) throw RunError("linearisation: the eigenvalue solver failed");
+  if (solver.info() != Eigen::Success)
+    throw RunError("linearisation: the eigenvalue solver failed");
   const Eigen::VectorXcd values = solver.eigenvalues();
   const Eigen::MatrixXcd vectors = solver.eigenvectors();
   const int n = static_cast<int>(values.size());
@@ -87,8 +88,8 @@ std::vector<Mode> calcModes(const LinearisedSystem& lin) {
   std::vector<std::string> shape_names;
   for (int i = 0; i < n; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    const bool spin_rate = !lin.is_coordinate[k] && lin.body[k] == "wheelset" &&
-                           lin.direction[k] == "spin";
+    const bool spin_rate =
+        !lin.is_coordinate[k] && lin.body[k] == "wheelset" && lin.direction[k] == "spin";
     if (lin.is_coordinate[k] || spin_rate) {
       shape_rows.push_back(i);
       shape_names.push_back(lin.body[k] + "_" + lin.direction[k]);

@@ -40,10 +40,10 @@ LinearisedSystem calcLinearisation(const WheelsetSystem& system, const SimTK::St
                                    double position_step = 1e-7);
 
 struct Mode {
-  std::complex<double> eigenvalue;  ///< 1/s
-  double frequency_Hz = 0.0;        ///< damped frequency |Im λ| / 2π
+  std::complex<double> eigenvalue;     ///< 1/s
+  double frequency_Hz = 0.0;           ///< damped frequency |Im λ| / 2π
   double undamped_frequency_Hz = 0.0;  ///< |λ| / 2π
-  double damping_ratio = 0.0;       ///< −Re λ / |λ| (negative: the mode grows)
+  double damping_ratio = 0.0;          ///< −Re λ / |λ| (negative: the mode grows)
   /** The coordinate part of the eigenvector, scaled so that its largest entry is 1 with
   phase 0; one entry per coordinate of LinearisedSystem (is_coordinate). **/
   std::vector<std::complex<double>> shape;

@@ -593,8 +593,8 @@ std::vector<WheelsetSystem::Coordinate> WheelsetSystem::coordinates() const {
   }
   if (model_.rail_pads.enabled)
     for (int side = 0; side < 2; ++side)
-      c.push_back({side == 0 ? "left_rail" : "right_rail", "vertical", "m", im.rq[side],
-                   im.ru[side]});
+      c.push_back(
+          {side == 0 ? "left_rail" : "right_rail", "vertical", "m", im.rq[side], im.ru[side]});
   return c;
 }
 

@@ -58,10 +58,10 @@ struct ContactRecord {
   double track_position_m = 0.0;  ///< x_track of the contact point
   double lateral_shift_m = 0.0;   ///< wheelset relative to this rail
   double penetration_vertical_m = 0.0;
-  double oor_m = 0.0;             ///< radius deviation at the contact
+  double oor_m = 0.0;                ///< radius deviation at the contact
   double oor_slope_m_per_rad = 0.0;  ///< dΔR/dθ at the contact
-  double rail_vertical_m = 0.0;   ///< rail irregularity at the contact
-  double rail_slope = 0.0;        ///< dz/dx of the rail irregularity at the contact
+  double rail_vertical_m = 0.0;      ///< rail irregularity at the contact
+  double rail_slope = 0.0;           ///< dz/dx of the rail irregularity at the contact
   /** Longitudinal offset of the contact point from below the axle, along the wheelset's
   heading: where the wheel's and the rail's slopes agree, r·z′ + dΔR/dθ (first order). **/
   double contact_point_shift_m = 0.0;

@@ -89,26 +89,26 @@ struct ChannelResult {
   std::array<std::vector<std::vector<double>>, 2> amplitude, phase_deg;  // [wheel][q][point]
 };
 
-void writeSweepFigures(RunContext& ctx, const CsvTable& table, const std::vector<std::string>& channels,
-                       int order) {
+void writeSweepFigures(RunContext& ctx, const CsvTable& table,
+                       const std::vector<std::string>& channels, int order) {
   const std::vector<ProbeQuantity>& qs = responseQuantities();
   for (const char* what : {"amplitude", "phase_deg"}) {
     const bool phase = std::string(what) == "phase_deg";
     Figure fig(phase ? "contact_phase_phase" : "contact_phase_amplitude", 1300, 1900);
     const std::string file = fig.addData("data", table);
-    std::string script = "set multiplot layout 7,2 title " +
-                         gnuplotQuote(std::string(phase ? "Phase" : "Amplitude") +
-                                      " of each response against a harmonic of order " +
-                                      std::to_string(order) +
-                                      " (OOR and rail side by side, left and right wheel)") +
-                         "\nset grid\nset key top right font \",8\"\nset xlabel \"frequency [Hz]\"\n";
+    std::string script =
+        "set multiplot layout 7,2 title " +
+        gnuplotQuote(std::string(phase ? "Phase" : "Amplitude") +
+                     " of each response against a harmonic of order " + std::to_string(order) +
+                     " (OOR and rail side by side, left and right wheel)") +
+        "\nset grid\nset key top right font \",8\"\nset xlabel \"frequency [Hz]\"\n";
     if (phase) script += "set yrange [-180:180]\nset ytics 90\n";
     for (std::size_t q = 0; q < qs.size(); ++q) {
       const ProbeQuantityInfo info = probeQuantityInfo(qs[q]);
-      script += "set title " + gnuplotQuote(info.label) + "\nset ylabel " +
-                gnuplotQuote(phase ? std::string("[deg]")
-                                   : "[" + std::string(info.unit) + " per m]") +
-                "\n";
+      script +=
+          "set title " + gnuplotQuote(info.label) + "\nset ylabel " +
+          gnuplotQuote(phase ? std::string("[deg]") : "[" + std::string(info.unit) + " per m]") +
+          "\n";
       if (!phase) script += "set logscale y\n";
       script += "plot ";
       bool first = true;
@@ -119,12 +119,12 @@ void writeSweepFigures(RunContext& ctx, const CsvTable& table, const std::vector
               2 + ((k * 2 + static_cast<std::size_t>(w)) * qs.size() + q) * 2 + (phase ? 1 : 0);
           if (!first) script += ", ";
           first = false;
-          script += gnuplotQuote(file) + " using 1:" + std::to_string(col) + " with linespoints " +
-                    (w == 0 ? "pt 7 ps 0.4 dt 1" : "pt 6 ps 0.5 dt 2") + " lc rgb \"" +
-                    (channels[k] == "oor" ? "#d62728" : "#1f77b4") + "\" title " +
-                    gnuplotQuote((channels[k] == "oor" ? std::string("OOR, ")
-                                                       : std::string("rail, ")) +
-                                 kWheelNames[w]);
+          script +=
+              gnuplotQuote(file) + " using 1:" + std::to_string(col) + " with linespoints " +
+              (w == 0 ? "pt 7 ps 0.4 dt 1" : "pt 6 ps 0.5 dt 2") + " lc rgb \"" +
+              (channels[k] == "oor" ? "#d62728" : "#1f77b4") + "\" title " +
+              gnuplotQuote((channels[k] == "oor" ? std::string("OOR, ") : std::string("rail, ")) +
+                           kWheelNames[w]);
         }
       script += "\n";
       if (!phase) script += "unset logscale y\n";

@@ -240,10 +240,11 @@ void run(RunContext& ctx) {
                                                          .add("rail_z_mm", czr)
                                                          .add("wheel_y_mm", cyw)
                                                          .add("wheel_z_mm", czw));
-  const std::string f_dr = fig.addData("delta_r", CsvTable()
-                                                      .add("lateral_shift_mm", y_mm)
-                                                      .add("delta_r_mm", dr_mm)
-                                                      .add("delta_r_contact_table_mm", dr_table_mm));
+  const std::string f_dr =
+      fig.addData("delta_r", CsvTable()
+                                 .add("lateral_shift_mm", y_mm)
+                                 .add("delta_r_mm", dr_mm)
+                                 .add("delta_r_contact_table_mm", dr_table_mm));
   const double y_rail_top = 1e3 * g->getRailOffset(0);
   fig.setScript(
       "set multiplot layout 2,1\n"
@@ -285,7 +286,8 @@ void run(RunContext& ctx) {
       "\" using 1:2 with lines lw 2 lc rgb \"black\" title \"rigid contact points\", \\\n"
       "     \"" +
       f_dr +
-      "\" using 1:3 with lines lw 1.5 dt 2 lc rgb \"#d62728\" title \"contact table of the dynamics\"\n"
+      "\" using 1:3 with lines lw 1.5 dt 2 lc rgb \"#d62728\" title \"contact table of the "
+      "dynamics\"\n"
       "unset multiplot\n");
   fig.render(ctx.results);
 

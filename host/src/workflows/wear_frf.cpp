@@ -136,10 +136,10 @@ void writeFigures(RunContext& ctx, const std::vector<double>& f, const std::vect
     const std::string file = fig.addData("curve", t);
     const std::string ufile = fu.empty() ? std::string() : fig.addData("unstable", tu);
     auto unstablePlot = [&](int col) {
-      return ufile.empty() ? std::string()
-                           : ", " + gnuplotQuote(ufile) + " using 1:" + std::to_string(col) +
-                                 " with points pt 2 ps 1.2 lc rgb \"#d62728\" title " +
-                                 unstable_title;
+      return ufile.empty()
+                 ? std::string()
+                 : ", " + gnuplotQuote(ufile) + " using 1:" + std::to_string(col) +
+                       " with points pt 2 ps 1.2 lc rgb \"#d62728\" title " + unstable_title;
     };
     fig.setScript(
         "set multiplot layout 2,1\n" + bands + "set title " +
@@ -386,7 +386,8 @@ void run(RunContext& ctx) {
       {"tendency", et},
       {"boundary_frequencies_Hz", rounded(boundaries, 100.0)},
       {"speeds", speeds},
-      {"stable", [&] {
+      {"stable",
+       [&] {
          Json j = Json::array();
          for (double v : stable_flag) j.push_back(v > 0.0);
          return j;

@@ -15,8 +15,8 @@
 
 #include <cmath>
 #include <complex>
-#include <functional>
 #include <cstdio>
+#include <functional>
 
 #include "core/schema.h"
 #include "geometry/conicity.h"
@@ -93,8 +93,8 @@ struct SteadyMeans {
 };
 
 /** Means over [t_from, t_to] of a run of the reference wheelset at 70 km/h over `track`. **/
-SteadyMeans runSteady(const VehicleModel& model, std::shared_ptr<TrackInputs> track,
-                      double t_from, double t_to) {
+SteadyMeans runSteady(const VehicleModel& model, std::shared_ptr<TrackInputs> track, double t_from,
+                      double t_to) {
   auto sys = makeSystem(model, 70.0 / 3.6, "hertz_fastsim");
   sys->setTrackInputs(std::move(track));
   Simulation sim(*sys, defaultIntegratorSettings());
@@ -199,8 +199,7 @@ TEST(WheelRailKinematics, AnOorCrestHasThePolarCurvesCurvature) {
   const double r = round.geometry.rolling_radius_m;
   auto ratioAndC11 = [&](const Curvatures& c, double N) {
     const mechanics::HertzContact h = mechanics::calcHertzFromForce(c, N, E, nu);
-    return std::make_pair(h.a_m / h.b_m,
-                          mechanics::calcKalkerCoefficients(h.a_m, h.b_m, nu).c11);
+    return std::make_pair(h.a_m / h.b_m, mechanics::calcKalkerCoefficients(h.a_m, h.b_m, nu).c11);
   };
   for (int n : {5, 18, 40}) {
     for (bool on : {true, false}) {
@@ -208,8 +207,7 @@ TEST(WheelRailKinematics, AnOorCrestHasThePolarCurvesCurvature) {
       EXPECT_NEAR(crest.oor_m, A, 1e-4 * A);
       // r0 + A sin nθ: curvature (1/r)(1 + (n² − 1) A sin nθ / r) to first order in A/r;
       // the radius-only treatment takes 1/(r + A). Both along the normal (× cos γ).
-      const double expected =
-          on ? cg / r * (1.0 + (n * n - 1.0) * A / r) : cg / (r + A);
+      const double expected = on ? cg / r * (1.0 + (n * n - 1.0) * A / r) : cg / (r + A);
       const double change = expected - cg / r;
       EXPECT_NEAR(crest.input.curvatures.wheel_rolling_1_per_m - cg / r, change,
                   2e-3 * std::abs(change))
@@ -220,10 +218,10 @@ TEST(WheelRailKinematics, AnOorCrestHasThePolarCurvesCurvature) {
       const auto [ratio0, c11_0] = ratioAndC11(round.input.curvatures, N);
       const auto [ratio1, c11_1] = ratioAndC11(predicted, N);
       const double sim_ratio = crest.output.semi_axis_a_m / crest.output.semi_axis_b_m;
-      std::printf("order %d %s: a/b %.6f (round %.6f, predicted %.6f), C11 %.6f (round %.6f, "
-                  "predicted %.6f)\n",
-                  n, on ? "on " : "off", sim_ratio, ratio0, ratio1, crest.output.c11, c11_0,
-                  c11_1);
+      std::printf(
+          "order %d %s: a/b %.6f (round %.6f, predicted %.6f), C11 %.6f (round %.6f, "
+          "predicted %.6f)\n",
+          n, on ? "on " : "off", sim_ratio, ratio0, ratio1, crest.output.c11, c11_0, c11_1);
       EXPECT_NEAR(sim_ratio - ratio0, ratio1 - ratio0, 0.02 * std::abs(ratio1 - ratio0) + 1e-9);
       EXPECT_NEAR(crest.output.c11 - c11_0, c11_1 - c11_0, 0.02 * std::abs(c11_1 - c11_0) + 1e-9);
     }
@@ -311,7 +309,7 @@ struct ConeWheelset {
 
   Eigen::Matrix4d stateMatrix(double V) const {
     const double cg = std::cos(gamma), sg = std::sin(gamma);
-    const double rho = lambda / b;                   // dφ/dy
+    const double rho = lambda / b;                             // dφ/dy
     const double c_eta = cg * (1.0 + r0 * rho) + sg * lambda;  // d(contact point)/dy along y_C
     const double Omega = V / r0;
     // Mass: m + Ix ρ² (the imposed roll); roll springs ρ² kroll, roll damping ρ² croll.
@@ -360,11 +358,10 @@ struct ConeWheelset {
 
 Json coneModelJson(double conicity) {
   Json m = referenceModelJson();
-  m["wheel_rail_geometry"] = {{"type", "cone_on_crown"},
-                              {"cone_on_crown",
-                               {{"conicity", conicity},
-                                {"rail_crown_radius_m", 0.3},
-                                {"contact_half_spacing_m", 0.75}}}};
+  m["wheel_rail_geometry"] = {
+      {"type", "cone_on_crown"},
+      {"cone_on_crown",
+       {{"conicity", conicity}, {"rail_crown_radius_m", 0.3}, {"contact_half_spacing_m", 0.75}}}};
   return m;
 }
 
@@ -410,9 +407,8 @@ TEST(WheelRailKinematics, TheSuspendedWheelsetBecomesUnstableAtItsLinearCritical
   PluginHost fixtures{{MODEL_FIXTURE_DIR}};
   auto linear = [&](double c11, double c22, double c23) {
     return [&fixtures, c11, c22, c23] {
-      return fixtures.createContact(
-          Json{{"plugin", "fixture_hertz_linear"},
-               {"params", {{"c11", c11}, {"c22", c22}, {"c23", c23}}}});
+      return fixtures.createContact(Json{{"plugin", "fixture_hertz_linear"},
+                                         {"params", {{"c11", c11}, {"c22", c22}, {"c23", c23}}}});
     };
   };
   double a = 0, b = 0;
@@ -463,8 +459,8 @@ TEST(WheelRailKinematics, TheSuspendedWheelsetBecomesUnstableAtItsLinearCritical
       "C11 %.4f, C22 %.4f (a %.3f mm, b %.3f mm): critical speed of the textbook equations "
       "%.1f m/s; growth rate of the simulated lateral motion at 0.95 Vc %.3f 1/s (textbook %.3f, "
       "linearised system %.3f), at 1.05 Vc %.3f 1/s (textbook %.3f, linearised system %.3f)\n",
-      k.c11, k.c22, 1e3 * a, 1e3 * b, Vc, below, w.growthRate(0.95 * Vc),
-      linearised(0.95 * Vc), above, w.growthRate(1.05 * Vc), linearised(1.05 * Vc));
+      k.c11, k.c22, 1e3 * a, 1e3 * b, Vc, below, w.growthRate(0.95 * Vc), linearised(0.95 * Vc),
+      above, w.growthRate(1.05 * Vc), linearised(1.05 * Vc));
   EXPECT_LT(below, 0.0);
   EXPECT_GT(above, 0.0);
   // The linearisation of the whole system (calcLinearisation) agrees: stable below,
