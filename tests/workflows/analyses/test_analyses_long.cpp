@@ -54,6 +54,7 @@ INSTANTIATE_TEST_SUITE_P(ExperimentFiles, AnalysesLong,
                                            "wear_frf_multi_order_70kmh",
                                            "wear_frf_multi_order_120kmh",
                                            "convergence_rail_c_over_5p3", "convergence_fra_class5",
+                                           "convergence_fra_class5_full",
                                            "linearity_measured_oor_white_noise",
                                            "contact_phase_order5",
                                            "contact_phase_order18_120kmh"));
