@@ -1,10 +1,13 @@
 #include "results/results_dir.h"
 
+#include <charconv>
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -64,8 +67,11 @@ std::string CsvTable::render(const char* sep, bool comment_header) const {
       if (c.is_text) {
         out += i < c.text.size() ? c.text[i] : "";
       } else if (i < c.numbers.size()) {
-        std::snprintf(buf, sizeof buf, "%.10g", c.numbers[i]);
-        out += buf;
+        // As printf's %.10g (the standard defines to_chars with a precision so), without
+        // printf's locale and format parsing: a quarter of a short run went there.
+        const auto r = std::to_chars(buf, buf + sizeof buf, c.numbers[i],
+                                     std::chars_format::general, 10);
+        out.append(buf, r.ptr);
       } else {
         out += comment_header ? "NaN" : "";
       }
