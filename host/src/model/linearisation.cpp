@@ -50,7 +50,7 @@ LinearisedSystem calcLinearisation(const WheelsetSystem& system, const State& s0
   const int n = static_cast<int>(entries.size());
   const MultibodySystem& mbs = system.system();
 
-  auto rates = [&](State& s, Eigen::VectorXd& out) {
+  auto rates = [&](State& s, ::Eigen::VectorXd& out) {
     mbs.realize(s, Stage::Acceleration);
     if (!system.failure().empty()) throw RunError("linearisation: " + system.failure());
     out.resize(n);
@@ -61,7 +61,7 @@ LinearisedSystem calcLinearisation(const WheelsetSystem& system, const State& s0
   };
 
   lin.A.resize(n, n);
-  Eigen::VectorXd fp, fm;
+  ::Eigen::VectorXd fp, fm;
   for (int j = 0; j < n; ++j) {
     const Entry& e = entries[static_cast<std::size_t>(j)];
     State sp = s0, sm = s0;
@@ -75,11 +75,11 @@ LinearisedSystem calcLinearisation(const WheelsetSystem& system, const State& s0
 }
 
 std::vector<Mode> calcModes(const LinearisedSystem& lin) {
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(lin.A, true);
-  if (solver.info() != Eigen::Success)
+  ::Eigen::EigenSolver<::Eigen::MatrixXd> solver(lin.A, true);
+  if (solver.info() != ::Eigen::Success)
     throw RunError("linearisation: the eigenvalue solver failed");
-  const Eigen::VectorXcd values = solver.eigenvalues();
-  const Eigen::MatrixXcd vectors = solver.eigenvectors();
+  const ::Eigen::VectorXcd values = solver.eigenvalues();
+  const ::Eigen::MatrixXcd vectors = solver.eigenvectors();
   const int n = static_cast<int>(values.size());
 
   // The coordinates of a mode shape: every q entry, and the spin angle from the spin
@@ -130,7 +130,7 @@ std::vector<Mode> calcModes(const LinearisedSystem& lin) {
 }
 
 double calcLargestGrowthRate(const LinearisedSystem& lin) {
-  const Eigen::VectorXcd values = Eigen::EigenSolver<Eigen::MatrixXd>(lin.A, false).eigenvalues();
+  const ::Eigen::VectorXcd values = ::Eigen::EigenSolver<::Eigen::MatrixXd>(lin.A, false).eigenvalues();
   double largest = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < values.size(); ++i) largest = std::max(largest, values[i].real());
   return largest;

@@ -24,7 +24,7 @@ namespace polywear::model {
 
 struct LinearisedSystem {
   /** ẋ = A x about the running state. **/
-  Eigen::MatrixXd A;
+  ::Eigen::MatrixXd A;
   /** Names of the entries of x: "wheelset_lateral_m", "wheelset_lateral_m_per_s", … **/
   std::vector<std::string> state_names;
   /** For each entry of x, the body and direction it belongs to, and whether it is a

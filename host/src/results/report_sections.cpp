@@ -1016,6 +1016,7 @@ std::vector<KeyNumber> contactPhaseKeyNumbers(const ReportFolder& f) {
   const std::vector<double> fr = numbersAt(f, "/frequency_Hz");
   std::vector<KeyNumber> k = {{"order of the harmonic", summaryCell(f, "/order")},
                               {"frequencies", numberCell(static_cast<double>(fr.size()))}};
+  if (f.find("/speed_kmh")) k.push_back({"speed", summaryCell(f, "/speed_kmh", "km/h")});
   if (!fr.empty()) {
     k.push_back({"from", summaryCell(f, "/frequency_Hz/0", "Hz")});
     k.push_back({"to", summaryCell(f, "/frequency_Hz/" + str(fr.size() - 1), "Hz")});
@@ -1023,38 +1024,59 @@ std::vector<KeyNumber> contactPhaseKeyNumbers(const ReportFolder& f) {
   return k;
 }
 
+/** The responses of one channel and wheel: summary /CHANNEL/WHEEL/QUANTITY (or, from an
+older polywear, /CHANNEL/QUANTITY, the mean of both wheels). **/
+std::vector<std::pair<std::string, std::string>> contactPhaseGroups(const ReportFolder& f) {
+  std::vector<std::pair<std::string, std::string>> g;  // (label, pointer)
+  for (const char* channel : {"oor", "rail"}) {
+    const Json* c = f.find(std::string("/") + channel);
+    if (!c || !c->is_object()) continue;
+    const std::string what = std::string(channel) == "oor" ? "wheel OOR" : "rail irregularity";
+    bool per_wheel = false;
+    for (const char* wheel : {"left", "right"})
+      if (c->contains(wheel)) {
+        per_wheel = true;
+        g.push_back({what + ", " + wheel + " wheel", std::string("/") + channel + "/" + wheel});
+      }
+    if (!per_wheel) g.push_back({what + " (mean of both wheels)", std::string("/") + channel});
+  }
+  return g;
+}
+
 void contactPhaseSection(SectionContext& ctx) {
   const ReportFolder& f = ctx.folder;
   ctx.page.beginSection("Amplitude and phase of the contact responses", "responses");
   const std::vector<double> fr = numbersAt(f, "/frequency_Hz");
-  bool any = false;
-  for (const char* channel : {"oor", "rail"}) {
-    const Json* c = f.find(std::string("/") + channel);
-    if (!c || !c->is_object()) continue;
-    any = true;
+  const auto groups = contactPhaseGroups(f);
+  for (const auto& [what, base] : groups) {
+    const Json* c = f.find(base);
     Json phase = Json::array(), amp = Json::array();
     for (const auto& [q, v] : c->items()) {
-      const std::string p = std::string("/") + channel + "/" + q;
+      if (!v.is_object()) continue;
+      const std::string p = base + "/" + q;
       phase.push_back(series(q, fr, numbersAt(f, p + "/phase_deg")));
       const Json* unit = f.find(p + "/unit");
       amp.push_back(
           series(q + (unit && unit->is_string() ? " [" + unit->get<std::string>() + "]" : ""), fr,
                  numbersAt(f, p + "/amplitude")));
     }
-    const std::string what = std::string(channel) == "oor" ? "wheel OOR" : "rail irregularity";
     Json ps =
         linesSpec("Phase of each response against the " + what, axis("frequency [Hz]"),
                   {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}, {"interval", 90}}, phase);
-    ps["toggle_group"] = std::string("responses to the ") + what;
+    ps["toggle_group"] = "responses to the " + what;
     ctx.page.chart(ps);
     Json as = linesSpec("Amplitude of each response per m of " + what, axis("frequency [Hz]"),
                         axis("amplitude per m", true), amp);
-    as["toggle_group"] = std::string("responses to the ") + what;
+    as["toggle_group"] = "responses to the " + what;
     ctx.page.chart(as);
   }
-  if (!any) ctx.missing("The responses", "oor or rail");
-  ctx.figure("contact_phase_amplitude", "Amplitudes (gnuplot)");
-  ctx.figure("contact_phase_phase", "Phases (gnuplot)");
+  if (groups.empty()) ctx.missing("The responses", "oor or rail");
+  if (fr.size() == 1) {
+    ctx.figure("contact_phase_at_speed", "Phases and relative amplitudes at one speed (gnuplot)");
+  } else {
+    ctx.figure("contact_phase_amplitude", "Amplitudes (gnuplot)");
+    ctx.figure("contact_phase_phase", "Phases (gnuplot)");
+  }
   ctx.page.endSection();
 }
 
@@ -1062,10 +1084,10 @@ void contactPhaseOverlay(const std::vector<ComparedRun>& runs, ReportPage& page)
   page.beginSection("Phase of the wear, overlaid", "overlay");
   Json all = Json::array();
   for (const ComparedRun& r : runs)
-    for (const char* channel : {"oor", "rail"})
-      if (r.folder->find(std::string("/") + channel + "/wear"))
-        all.push_back(series(r.label + " (" + channel + ")", numbersAt(*r.folder, "/frequency_Hz"),
-                             numbersAt(*r.folder, std::string("/") + channel + "/wear/phase_deg")));
+    for (const auto& [what, base] : contactPhaseGroups(*r.folder))
+      if (r.folder->find(base + "/wear_depth"))
+        all.push_back(series(r.label + " (" + what + ")", numbersAt(*r.folder, "/frequency_Hz"),
+                             numbersAt(*r.folder, base + "/wear_depth/phase_deg")));
   page.chart(linesSpec("Phase of the wear against the excitation", axis("frequency [Hz]"),
                        {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}, {"interval", 90}},
                        all));

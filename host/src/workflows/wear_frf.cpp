@@ -326,7 +326,11 @@ void run(RunContext& ctx) {
       .add("tendency", et)
       .add("transfer_real", re)
       .add("transfer_imag", im)
-      .add("stable", stable_flag)
+      .add("unstable", [&] {
+        std::vector<double> u;
+        for (double v : stable_flag) u.push_back(v > 0.0 ? 0.0 : 1.0);
+        return u;
+      }())
       .add("running_growth_rate_1_per_s", growth);
   ctx.results.writeCsv("wear_frf.csv", table);
 
