@@ -221,6 +221,7 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
   rec.track_position_m = x_track;
   rec.rail_vertical_m = z_irr;
   rec.rail_slope = dz_irr;
+  rec.rail_lateral_m = y_irr;
   rec.lateral_shift_m = p_O[1] - y_rail;
   model->geometry->find(side, rec.lateral_shift_m, roll - roll_S, rec.geometry);
   const geometry::WheelRailContact& g = rec.geometry;

@@ -62,6 +62,7 @@ struct ContactRecord {
   double oor_slope_m_per_rad = 0.0;  ///< dΔR/dθ at the contact
   double rail_vertical_m = 0.0;   ///< rail irregularity at the contact
   double rail_slope = 0.0;        ///< dz/dx of the rail irregularity at the contact
+  double rail_lateral_m = 0.0;    ///< lateral rail irregularity at the contact (+y: left)
   /** Longitudinal offset of the contact point from below the axle, along the wheelset's
   heading: where the wheel's and the rail's slopes agree, r·z′ + dΔR/dθ (first order). **/
   double contact_point_shift_m = 0.0;

@@ -7,7 +7,8 @@ const std::vector<ExperimentType>& experimentTypes() {
       evolutionExperiment(),    simulateExperiment(),         growthRatioExperiment(),
       compareWearExperiment(),  excitationSampleExperiment(), profileCheckExperiment(),
       wearFrfExperiment(),      convergenceExperiment(),      linearityExperiment(),
-      contactPhaseExperiment(),
+      contactPhaseExperiment(), wearMapExperiment(),          modesExperiment(),
+      trackTendencyExperiment(),
   };
   return types;
 }

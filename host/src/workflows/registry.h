@@ -15,5 +15,8 @@ ExperimentType wearFrfExperiment();
 ExperimentType convergenceExperiment();
 ExperimentType linearityExperiment();
 ExperimentType contactPhaseExperiment();
+ExperimentType wearMapExperiment();
+ExperimentType modesExperiment();
+ExperimentType trackTendencyExperiment();
 
 }  // namespace polywear

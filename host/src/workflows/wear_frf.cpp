@@ -13,7 +13,9 @@ where the tendency −cos(ϕ)·|H| is positive. **/
 #include "results/figure.h"
 #include "workflows/frf_analysis.h"
 #include "workflows/registry.h"
+#include "workflows/running_modes.h"
 #include "workflows/stability.h"
+#include "workflows/wear_inputs.h"
 #include "workflows/wheelset_probe.h"
 
 namespace polywear {
@@ -95,6 +97,7 @@ Json rounded(const std::vector<double>& v, double per) {
 void writeFigures(RunContext& ctx, const std::vector<double>& f, const std::vector<double>& amp,
                   const std::vector<double>& phase, const std::vector<double>& et,
                   const std::vector<double>& stable, const std::vector<double>& boundaries,
+                  const std::vector<std::string>& boundary_modes,
                   const std::vector<frf::SpeedReport>& reports, const std::string& what, double C) {
   // Stable points make the curves; unstable ones (above the critical speed) are drawn
   // as crosses of their own and have no tendency.
@@ -169,6 +172,18 @@ void writeFigures(RunContext& ctx, const std::vector<double>& f, const std::vect
     }
     std::string labels;
     int label = 1;
+    // Each boundary with the mode nearest to it.
+    for (std::size_t b = 0; b < boundaries.size() && b < boundary_modes.size(); ++b) {
+      if (boundary_modes[b].empty()) continue;
+      labels += "set arrow from " + formatNumber(boundaries[b]) + ", graph 0 to " +
+                formatNumber(boundaries[b]) + ", graph 1 nohead lt 0 lc rgb \"#555555\"\n";
+      labels += "set label " + std::to_string(label++) + " " +
+                gnuplotQuote(formatNumber(std::round(boundaries[b] * 10.0) / 10.0) + " Hz ≈ " +
+                             boundary_modes[b]) +
+                " at " + formatNumber(boundaries[b]) + ", graph " +
+                formatNumber(0.97 - 0.06 * static_cast<double>(b % 4)) +
+                " left offset 0.5,0 font \",8\" tc rgb \"#333333\"\n";
+    }
     const char* colours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
     for (std::size_t k = 0; k < reports.size(); ++k) {
       const frf::SpeedReport& r = reports[k];
@@ -213,23 +228,12 @@ void run(RunContext& ctx) {
   const std::size_t M = s["points_per_revolution"].get<std::size_t>();
   const double settle = s["settling_s"];
 
-  const frf::Probe probe = [&](const frf::HarmonicExcitation& e) {
-    SimulationCase ce = c;
-    ce.run.speed_m_s = e.speed_m_s;
-    ProbeOptions o;
-    o.settling_s = settle;
-    o.revolutions = revolutions;
-    o.points = M;
-    o.quantities = {ProbeQuantity::Wear,
-                    channel == "oor" ? ProbeQuantity::Oor : ProbeQuantity::RailVertical};
-    const ProbeOutput out =
-        runWheelsetProbe(ce, ctx.plugins, ctx.config["wear"],
-                         harmonicExcitationSections(ctx.plugins, channel, e, C, anti_phase), o);
-    // In anti-phase the symmetric part is zero: the transfer is that of half the
-    // left-right difference, excitation and wear alike.
-    const double sign = anti_phase ? -1.0 : 1.0;
-    return frf::ProbeGrids{wheelAverage(out, 1, sign), {wheelAverage(out, 0, sign)}};
-  };
+  WearProbeSettings ps;
+  ps.settling_s = settle;
+  ps.revolutions = revolutions;
+  ps.points = M;
+  const frf::Probe probe = makeWearProbe(c, ctx.plugins, ctx.config["wear"],
+                                         wearFrfKindName(channel, anti_phase), ps);
   const frf::ProbeRunner runner =
       makeSweepRunner(ctx.options.jobs, ctx.progress, "wear_frf " + method);
 
@@ -311,6 +315,22 @@ void run(RunContext& ctx) {
   for (std::size_t i = 0, k = 0; i < points.size(); ++i)
     if (stable_flag[i] > 0.0) et[i] = et_stable[k++];
   const std::vector<double> boundaries = frf::findBoundaryFrequencies(f_stable, et_stable);
+  // The mode of the running system nearest to each boundary (METHOD §12), linearised at
+  // the speed the boundary was measured at.
+  std::vector<std::string> boundary_modes;
+  Json boundary_modes_json = Json::array();
+  for (double fb : boundaries) {
+    const double V = method == "speed_sweep" ? fb * C / s["order"].get<double>() : c.speed_m_s();
+    const std::optional<RunningMode> m =
+        findModeNear(calcRunningModes(c, ctx.plugins, V).modes, fb, anti_phase);
+    boundary_modes.push_back(m ? m->label : std::string());
+    boundary_modes_json.push_back(
+        {{"frequency_Hz", std::round(fb * 100.0) / 100.0},
+         {"mode", m ? Json(m->label) : Json(nullptr)},
+         {"mode_frequency_Hz", m ? Json(std::round(m->mode.undamped_frequency_Hz * 100.0) / 100.0)
+                                 : Json(nullptr)},
+         {"damping_ratio", m ? Json(m->mode.damping_ratio) : Json(nullptr)}});
+  }
   // The wheelset's linear critical speed, scanned up to twice the fastest point.
   double v_top = 0.0;
   for (const frf::FrfPoint& p : points) v_top = std::max(v_top, p.speed_m_s);
@@ -369,7 +389,7 @@ void run(RunContext& ctx) {
            : ", orders " + s["first_order"].dump() + "–" + s["last_order"].dump() + " at " +
                  formatNumber(c.speed_m_s() * 3.6) + " km/h");
   if (f.size() >= 2)
-    writeFigures(ctx, f, amp, phase, et, stable_flag, boundaries, reports, what, C);
+    writeFigures(ctx, f, amp, phase, et, stable_flag, boundaries, boundary_modes, reports, what, C);
 
   Json summary = {
       {"type", "wear_frf"},
@@ -385,6 +405,7 @@ void run(RunContext& ctx) {
       {"phase_deg", phase},
       {"tendency", et},
       {"boundary_frequencies_Hz", rounded(boundaries, 100.0)},
+      {"boundary_modes", boundary_modes_json},
       {"speeds", speeds},
       {"stable", [&] {
          Json j = Json::array();

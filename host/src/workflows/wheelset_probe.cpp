@@ -47,6 +47,8 @@ double valueOf(ProbeQuantity q, const model::ContactRecord& r, WearEvaluator& we
       return r.output.force_lateral_N;
     case ProbeQuantity::ContactPointShift:
       return r.contact_point_shift_m;
+    case ProbeQuantity::RailLateral:
+      return r.rail_lateral_m;
   }
   return 0.0;
 }
@@ -84,6 +86,8 @@ ProbeQuantityInfo probeQuantityInfo(ProbeQuantity q) {
       return {"creep_force_lateral", "N", "lateral creep force Fy"};
     case ProbeQuantity::ContactPointShift:
       return {"contact_point_shift", "m", "contact point ahead of the axle"};
+    case ProbeQuantity::RailLateral:
+      return {"rail_lateral", "m", "lateral rail position at the contact"};
   }
   return {"", "", ""};
 }

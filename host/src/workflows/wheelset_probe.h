@@ -32,7 +32,8 @@ enum class ProbeQuantity {
   C23,
   ForceLongitudinal,
   ForceLateral,
-  ContactPointShift
+  ContactPointShift,
+  RailLateral
 };
 struct ProbeQuantityInfo {
   const char* name;  ///< column stem: "normal_force", "creepage_spin"
