@@ -1072,6 +1072,249 @@ void contactPhaseOverlay(const std::vector<ComparedRun>& runs, ReportPage& page)
   page.endSection();
 }
 
+// --- wear_map ----------------------------------------------------------------------------
+
+std::string listText(const Json* v) {
+  if (!v || !v->is_array()) return "–";
+  std::vector<int> n;
+  for (const Json& e : *v)
+    if (e.is_number()) n.push_back(static_cast<int>(std::lround(e.get<double>())));
+  return orderRanges(n);
+}
+
+std::vector<KeyNumber> wearMapKeyNumbers(const ReportFolder& f) {
+  const std::vector<double> v = numbersAt(f, "/speeds_kmh");
+  std::vector<KeyNumber> k = {{"input", summaryCell(f, "/input_kind")},
+                              {"speeds", numberCell(static_cast<double>(v.size()))},
+                              {"lowest order", summaryCell(f, "/first_order")},
+                              {"highest order", summaryCell(f, "/last_order")}};
+  if (!v.empty()) {
+    k.push_back({"from", summaryCell(f, "/speeds_kmh/0", "km/h")});
+    k.push_back({"to", summaryCell(f, "/speeds_kmh/" + str(v.size() - 1), "km/h")});
+  }
+  const Json* cases = f.find("/cases");
+  if (cases && cases->is_array())
+    for (std::size_t c = 0; c < cases->size(); ++c) {
+      const Json* l = f.find("/cases/" + str(c) + "/label");
+      const std::string label = l && l->is_string() ? l->get<std::string>() : "case " + str(c + 1);
+      k.push_back({label + ": dominant orders over the speeds",
+                   textCell(listText(f.find("/cases/" + str(c) + "/dominant_order")))});
+    }
+  return k;
+}
+
+void wearMapSection(SectionContext& ctx) {
+  const ReportFolder& f = ctx.folder;
+  ctx.page.beginSection("Evolution tendency over order and speed", "map");
+  std::string why;
+  const std::optional<CsvData> t = f.csv("wear_map.csv", &why);
+  const Json* cases = f.find("/cases");
+  if (!t || !t->has("speed_kmh") || !t->has("order") || !t->has("tendency")) {
+    ctx.page.note("The map is not shown: " + (t ? std::string("wear_map.csv lacks a column") : why) +
+                  ".");
+  } else {
+    const std::vector<double> sp = t->numbers("speed_kmh"), on = t->numbers("order"),
+                              et = t->numbers("tendency");
+    const std::vector<double> cs =
+        t->has("traction_case") ? t->numbers("traction_case") : std::vector<double>(sp.size(), 1.0);
+    const std::size_t n_cases = cases && cases->is_array() ? cases->size() : 1;
+    for (std::size_t c = 0; c < std::max<std::size_t>(n_cases, 1); ++c) {
+      std::vector<double> x, y, v;
+      for (std::size_t i = 0; i < sp.size(); ++i)
+        if (static_cast<std::size_t>(std::lround(cs[i])) == c + 1) {
+          x.push_back(sp[i]);
+          y.push_back(on[i]);
+          v.push_back(et[i]);
+        }
+      const Json* l = f.find("/cases/" + str(c) + "/label");
+      const std::string label = l && l->is_string() ? ", " + l->get<std::string>() : "";
+      ctx.page.chart(heatMapSpec("Tendency over speed and order" + label + " (> 0: grows)",
+                                 "speed [km/h]", "order", "tendency", x, y, v),
+                     "tall");
+    }
+  }
+  if (cases && cases->is_array()) {
+    Json all = Json::array();
+    for (std::size_t c = 0; c < cases->size(); ++c) {
+      const Json* l = f.find("/cases/" + str(c) + "/label");
+      all.push_back(series(l && l->is_string() ? l->get<std::string>() : "case " + str(c + 1),
+                           numbersAt(f, "/speeds_kmh"),
+                           numbersAt(f, "/cases/" + str(c) + "/dominant_order")));
+    }
+    ctx.page.chart(linesSpec("Dominant order against speed", axis("speed [km/h]"),
+                             {{"label", "dominant order"}, {"integer", true}}, all));
+    for (std::size_t c = 0; c < cases->size(); ++c) {
+      const Json* sp = f.find("/cases/" + str(c) + "/speeds");
+      if (!sp || !sp->is_array()) continue;
+      std::vector<std::vector<Cell>> rows;
+      for (std::size_t i = 0; i < sp->size(); ++i) {
+        const std::string p = "/cases/" + str(c) + "/speeds/" + str(i);
+        std::string b;
+        const Json* bs = f.find(p + "/boundaries");
+        if (bs && bs->is_array())
+          for (const Json& e : *bs) {
+            if (!b.empty()) b += "; ";
+            b += "order " + formatShort(e.value("order", NAN)) + " (" +
+                 formatShort(e.value("frequency_Hz", NAN)) + " Hz)";
+            if (e.contains("mode") && e["mode"].is_string())
+              b += " ≈ " + e["mode"].get<std::string>();
+          }
+        rows.push_back({summaryCell(f, p + "/speed_kmh", "km/h"), summaryCell(f, p + "/stable"),
+                        textCell(b.empty() ? "none" : b),
+                        textCell(listText(f.find(p + "/growing_orders"))),
+                        summaryCell(f, p + "/dominant_order")});
+      }
+      const Json* l = f.find("/cases/" + str(c) + "/label");
+      ctx.page.table({"speed", "stable", "boundaries (nearest mode)", "growing orders",
+                      "dominant order"},
+                     rows, l && l->is_string() ? l->get<std::string>() : "");
+    }
+  } else {
+    ctx.missing("The per-speed table", "cases");
+  }
+  for (const std::string& fig : f.figures)
+    if (fig.rfind("figures/wear_map", 0) == 0)
+      ctx.figure(fig.substr(8, fig.size() - 12), "Tendency map (gnuplot)");
+  ctx.figure("dominant_order", "Dominant order against speed (gnuplot)");
+  ctx.page.endSection();
+}
+
+// --- modes -------------------------------------------------------------------------------
+
+std::vector<KeyNumber> modesKeyNumbers(const ReportFolder& f) {
+  std::vector<KeyNumber> k = {
+      {"P2, rigid contact (METHOD §5)", summaryCell(f, "/p2_rigid_contact_estimate_Hz", "Hz")}};
+  const Json* sp = f.find("/speeds");
+  if (sp && sp->is_array())
+    for (std::size_t i = 0; i < sp->size() && i < 4; ++i) {
+      const std::string p = "/speeds/" + str(i);
+      const std::string at = "at " + formatShort(numberAt(f, p + "/speed_kmh")) + " km/h: ";
+      k.push_back({at + "largest growth rate", summaryCell(f, p + "/growth_rate_1_per_s", "1/s")});
+      const Json* m = f.find(p + "/modes");
+      k.push_back({at + "modes", numberCell(m && m->is_array() ? double(m->size()) : NAN)});
+    }
+  return k;
+}
+
+void modesSection(SectionContext& ctx) {
+  const ReportFolder& f = ctx.folder;
+  ctx.page.beginSection("Modes of the running system", "modes");
+  const Json* sp = f.find("/speeds");
+  if (!sp || !sp->is_array()) {
+    ctx.missing("The modes", "speeds");
+  } else {
+    for (std::size_t i = 0; i < sp->size(); ++i) {
+      const std::string p = "/speeds/" + str(i);
+      const Json* modes = f.find(p + "/modes");
+      if (!modes || !modes->is_array()) continue;
+      std::vector<std::vector<Cell>> rows;
+      for (std::size_t m = 0; m < modes->size(); ++m) {
+        const std::string q = p + "/modes/" + str(m);
+        std::string shares;
+        const Json* e = f.find(q + "/energy_shares");
+        if (e && e->is_object()) {
+          std::vector<std::pair<double, std::string>> v;
+          for (const auto& [k, x] : e->items())
+            if (x.is_number()) v.push_back({x.get<double>(), k});
+          std::sort(v.rbegin(), v.rend());
+          for (std::size_t j = 0; j < v.size() && j < 3; ++j)
+            shares += (j ? ", " : "") + v[j].second + " " +
+                      formatShort(100.0 * v[j].first, 3) + " %";
+        }
+        rows.push_back({summaryCell(f, q + "/undamped_frequency_Hz", "Hz"),
+                        summaryCell(f, q + "/frequency_Hz", "Hz"),
+                        summaryCell(f, q + "/damping_ratio"), summaryCell(f, q + "/name"),
+                        textCell(shares)});
+      }
+      ctx.page.table({"undamped frequency", "damped frequency", "damping ratio", "mode",
+                      "largest shares of the kinetic energy"},
+                     rows, "at " + formatShort(numberAt(f, p + "/speed_kmh")) + " km/h");
+    }
+  }
+  ctx.figure("mode_shapes", "Share of each body and direction in each mode's kinetic energy");
+  ctx.figure("mode_frequencies", "Frequencies over speed");
+  ctx.page.endSection();
+}
+
+// --- track_tendency ------------------------------------------------------------------------
+
+std::vector<KeyNumber> trackTendencyKeyNumbers(const ReportFolder& f) {
+  std::vector<KeyNumber> k = {
+      {"speed", summaryCell(f, "/speed_kmh", "km/h")},
+      {"operating point", summaryCell(f, "/operating_point")},
+      {"orders ranked highest, evolution loop",
+       textCell(listText(f.find("/prediction/ranked_orders_loop")))},
+      {"orders ranked highest, running",
+       textCell(listText(f.find("/prediction/ranked_orders_running")))}};
+  const Json* in = f.find("/inputs");
+  if (in && in->is_object())
+    for (const auto& [name, v] : in->items())
+      k.push_back({name + ": dominant order", summaryCell(f, "/inputs/" + name + "/dominant_order")});
+  return k;
+}
+
+void trackTendencySection(SectionContext& ctx) {
+  const ReportFolder& f = ctx.folder;
+  ctx.page.beginSection("Tendency of each kind of input", "inputs");
+  std::string why;
+  const std::optional<CsvData> t = f.csv("transfers.csv", &why);
+  const Json* in = f.find("/inputs");
+  if (t && t->has("input") && t->has("order") && t->has("tendency") && in && in->is_object()) {
+    const std::vector<std::string> kind = t->text("input");
+    const std::vector<double> o = t->numbers("order"), e = t->numbers("tendency");
+    Json all = Json::array();
+    for (const auto& [name, v] : in->items()) {
+      std::vector<double> x, y;
+      for (std::size_t i = 0; i < kind.size(); ++i)
+        if (kind[i] == name) {
+          x.push_back(o[i]);
+          y.push_back(e[i]);
+        }
+      all.push_back(series(v.value("label", name), x, y));
+    }
+    Json spec = linesSpec("Tendency of each input (each normalised; > 0: grows)",
+                          {{"label", "order"}, {"integer", true}},
+                          {{"label", "tendency"}, {"min", -1}, {"max", 1}}, all);
+    spec["y_zero_line"] = true;
+    ctx.page.chart(spec);
+    std::vector<std::vector<Cell>> rows;
+    for (const auto& [name, v] : in->items()) {
+      std::string b;
+      if (v.contains("boundaries") && v["boundaries"].is_array())
+        for (const Json& x : v["boundaries"]) {
+          if (!b.empty()) b += "; ";
+          b += formatShort(x.value("frequency_Hz", NAN)) + " Hz";
+          if (x.contains("mode") && x["mode"].is_string()) b += " ≈ " + x["mode"].get<std::string>();
+        }
+      rows.push_back({textCell(v.value("label", name)), textCell(b.empty() ? "none" : b),
+                      textCell(listText(f.find("/inputs/" + name + "/growing_orders"))),
+                      summaryCell(f, "/inputs/" + name + "/dominant_order"),
+                      summaryCell(f, "/inputs/" + name + "/largest_other_part_ratio")});
+    }
+    ctx.page.table({"input", "boundaries (nearest mode)", "growing orders", "dominant order",
+                    "largest |other part| / |transfer|"},
+                   rows);
+  } else {
+    ctx.page.note("The transfers are not shown: " +
+                  (t ? std::string("transfers.csv or summary.json lacks a column or key") : why) +
+                  ".");
+  }
+  ctx.figure("tendency_by_input", "Tendency of each input (gnuplot)");
+  ctx.page.endSection();
+  ctx.page.beginSection("Combined indicator under the random track", "indicator");
+  const std::vector<double> n = numbersAt(f, "/orders");
+  if (n.empty()) {
+    ctx.missing("The indicator", "orders");
+  } else {
+    Json all = Json::array({series("evolution loop", n, numbersAt(f, "/prediction/loop_change_dB")),
+                            series("running", n, numbersAt(f, "/prediction/running_change_dB"))});
+    ctx.page.chart(linesSpec("Predicted change of each order's RMS amplitude per wheel",
+                             {{"label", "order"}, {"integer", true}}, axis("change [dB]"), all));
+  }
+  ctx.figure("indicator", "OOR feedback, track forcing and the predicted change (gnuplot)");
+  ctx.page.endSection();
+}
+
 const std::vector<TypeReport>& typeReports() {
   static const std::vector<TypeReport> types = {
       {"evolution", &evolutionSection, &evolutionKeyNumbers, &evolutionOverlay},
@@ -1083,7 +1326,10 @@ const std::vector<TypeReport>& typeReports() {
       {"profile_check", &profileCheckSection, &profileCheckKeyNumbers, &profileCheckOverlay},
       {"convergence", &convergenceSection, &convergenceKeyNumbers, &convergenceOverlay},
       {"linearity", &linearitySection, &linearityKeyNumbers, nullptr},
-      {"contact_phase", &contactPhaseSection, &contactPhaseKeyNumbers, &contactPhaseOverlay}};
+      {"contact_phase", &contactPhaseSection, &contactPhaseKeyNumbers, &contactPhaseOverlay},
+      {"wear_map", &wearMapSection, &wearMapKeyNumbers, nullptr},
+      {"modes", &modesSection, &modesKeyNumbers, nullptr},
+      {"track_tendency", &trackTendencySection, &trackTendencyKeyNumbers, nullptr}};
   return types;
 }
 

@@ -12,3 +12,9 @@ target_compile_definitions(test_model PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT
 polywear_test(test_kinematics LABELS verification heavy SOURCES test_kinematics.cpp TIMEOUT 900)
 add_dependencies(test_kinematics model_fixture_contact)
 target_compile_definitions(test_kinematics PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
+
+# The modes of the running system against the two-mass system and a hand-calculated
+# bounce on the primary suspension (linearisations only: seconds).
+polywear_test(test_running_modes LABELS verification SOURCES test_running_modes.cpp)
+add_dependencies(test_running_modes model_fixture_contact)
+target_compile_definitions(test_running_modes PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")

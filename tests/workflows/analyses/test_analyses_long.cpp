@@ -37,6 +37,16 @@ TEST_P(AnalysesLong, RunsAndWritesItsSummaryAndFigures) {
       figures = {"contact_phase_at_speed"};
     else
       figures = {"contact_phase_amplitude", "contact_phase_phase"};
+  } else if (type == "wear_map") {
+    keys = {"speeds_kmh", "cases"};
+    figures = {"dominant_order"};
+    figures.push_back(s["cases"].size() > 1 ? "wear_map_1" : "wear_map");
+  } else if (type == "modes") {
+    keys = {"speeds", "p2_rigid_contact_estimate_Hz"};
+    figures = {"mode_shapes", "mode_frequencies"};
+  } else if (type == "track_tendency") {
+    keys = {"inputs", "orders", "prediction"};
+    figures = {"tendency_by_input", "indicator"};
   }
   ASSERT_FALSE(keys.empty()) << type;
   for (const std::string& k : keys) EXPECT_TRUE(s.contains(k)) << k;
@@ -56,7 +66,12 @@ INSTANTIATE_TEST_SUITE_P(ExperimentFiles, AnalysesLong,
                                            "convergence_rail_c_over_5p3", "convergence_fra_class5",
                                            "linearity_measured_oor_white_noise",
                                            "contact_phase_order5",
-                                           "contact_phase_order18_120kmh"));
+                                           "contact_phase_order18_120kmh",
+                                           "wear_map_reference_40_200kmh",
+                                           "wear_map_traction_braking", "modes_reference",
+                                           "track_tendency_fra5_vertical_70kmh",
+                                           "track_tendency_fra5_full_70kmh",
+                                           "track_tendency_fra5_full_on_track_70kmh"));
 
 }  // namespace
 }  // namespace polywear
