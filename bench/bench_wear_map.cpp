@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
     const double c0 = cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     runExperiment(ex, host, options, progress);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = cpuSeconds() - c0;
     const Json s = readJsonFile(out / "summary.json");
     std::printf(

@@ -1,6 +1,6 @@
 // Every experiment type writes its report (index.html), cut short by --set: its own
 // section is there, found everything it shows (no "cannot be shown" note), shows the
-// numbers of its summary.json, and links every table. Eight short runs: label heavy.
+// numbers of its summary.json, and links every table. Eleven short runs: label heavy.
 // Regression guard of the report contract; the browser tests are in test_report.cpp.
 #include <gtest/gtest.h>
 
@@ -65,6 +65,17 @@ TEST_F(ReportTypes, EveryExperimentTypeWritesItsPage) {
        {experiment("profile_check_manchester.json"), "--set",
         "profile_check.lateral_shift_step_m=0.0005"},
        "geometry"},
+      {"wear_map",
+       {experiment("wear_map_reference_40_200kmh.json"), "--set", "wear_map.speeds_kmh=[60,80,100]",
+        "--set", "wear_map.last_order=8", "--set", "wear_map.revolutions=1", "--set",
+        "wear_map.settling_s=0.3"},
+       "map"},
+      {"modes", {experiment("modes_reference.json"), "--set", "modes.speeds_kmh=[70]"}, "modes"},
+      {"track_tendency",
+       {experiment("track_tendency_fra5_vertical_70kmh.json"), "--set",
+        R"(track_tendency.inputs=["oor","vertical"])", "--set", "track_tendency.last_order=6",
+        "--set", "track_tendency.revolutions=1", "--set", "track_tendency.settling_s=0.3"},
+       "inputs"},
       {"growth_ratio", {(dir / "growth.json").string()}, "map"},
       {"excitation_sample", {(dir / "sample.json").string()}, "excitation"}};
   for (const Case& c : cases) {

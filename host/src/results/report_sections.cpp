@@ -1110,8 +1110,8 @@ void wearMapSection(SectionContext& ctx) {
   const std::optional<CsvData> t = f.csv("wear_map.csv", &why);
   const Json* cases = f.find("/cases");
   if (!t || !t->has("speed_kmh") || !t->has("order") || !t->has("tendency")) {
-    ctx.page.note("The map is not shown: " + (t ? std::string("wear_map.csv lacks a column") : why) +
-                  ".");
+    ctx.page.note(
+        "The map is not shown: " + (t ? std::string("wear_map.csv lacks a column") : why) + ".");
   } else {
     const std::vector<double> sp = t->numbers("speed_kmh"), on = t->numbers("order"),
                               et = t->numbers("tendency");
@@ -1165,9 +1165,9 @@ void wearMapSection(SectionContext& ctx) {
                         summaryCell(f, p + "/dominant_order")});
       }
       const Json* l = f.find("/cases/" + str(c) + "/label");
-      ctx.page.table({"speed", "stable", "boundaries (nearest mode)", "growing orders",
-                      "dominant order"},
-                     rows, l && l->is_string() ? l->get<std::string>() : "");
+      ctx.page.table(
+          {"speed", "stable", "boundaries (nearest mode)", "growing orders", "dominant order"},
+          rows, l && l->is_string() ? l->get<std::string>() : "");
     }
   } else {
     ctx.missing("The per-speed table", "cases");
@@ -1218,8 +1218,8 @@ void modesSection(SectionContext& ctx) {
             if (x.is_number()) v.push_back({x.get<double>(), k});
           std::sort(v.rbegin(), v.rend());
           for (std::size_t j = 0; j < v.size() && j < 3; ++j)
-            shares += (j ? ", " : "") + v[j].second + " " +
-                      formatShort(100.0 * v[j].first, 3) + " %";
+            shares +=
+                (j ? ", " : "") + v[j].second + " " + formatShort(100.0 * v[j].first, 3) + " %";
         }
         rows.push_back({summaryCell(f, q + "/undamped_frequency_Hz", "Hz"),
                         summaryCell(f, q + "/frequency_Hz", "Hz"),
@@ -1239,17 +1239,17 @@ void modesSection(SectionContext& ctx) {
 // --- track_tendency ------------------------------------------------------------------------
 
 std::vector<KeyNumber> trackTendencyKeyNumbers(const ReportFolder& f) {
-  std::vector<KeyNumber> k = {
-      {"speed", summaryCell(f, "/speed_kmh", "km/h")},
-      {"operating point", summaryCell(f, "/operating_point")},
-      {"orders ranked highest, evolution loop",
-       textCell(listText(f.find("/prediction/ranked_orders_loop")))},
-      {"orders ranked highest, running",
-       textCell(listText(f.find("/prediction/ranked_orders_running")))}};
+  std::vector<KeyNumber> k = {{"speed", summaryCell(f, "/speed_kmh", "km/h")},
+                              {"operating point", summaryCell(f, "/operating_point")},
+                              {"orders ranked highest, evolution loop",
+                               textCell(listText(f.find("/prediction/ranked_orders_loop")))},
+                              {"orders ranked highest, running",
+                               textCell(listText(f.find("/prediction/ranked_orders_running")))}};
   const Json* in = f.find("/inputs");
   if (in && in->is_object())
     for (const auto& [name, v] : in->items())
-      k.push_back({name + ": dominant order", summaryCell(f, "/inputs/" + name + "/dominant_order")});
+      k.push_back(
+          {name + ": dominant order", summaryCell(f, "/inputs/" + name + "/dominant_order")});
   return k;
 }
 
@@ -1284,7 +1284,8 @@ void trackTendencySection(SectionContext& ctx) {
         for (const Json& x : v["boundaries"]) {
           if (!b.empty()) b += "; ";
           b += formatShort(x.value("frequency_Hz", NAN)) + " Hz";
-          if (x.contains("mode") && x["mode"].is_string()) b += " ≈ " + x["mode"].get<std::string>();
+          if (x.contains("mode") && x["mode"].is_string())
+            b += " ≈ " + x["mode"].get<std::string>();
         }
       rows.push_back({textCell(v.value("label", name)), textCell(b.empty() ? "none" : b),
                       textCell(listText(f.find("/inputs/" + name + "/growing_orders"))),

@@ -203,9 +203,9 @@ void run(RunContext& ctx) {
   // The estimates of METHOD §5 beside the modes: rigid contact, wheelset and sleeper on
   // the ballast spring.
   const model::VehicleModel& m = c.model;
-  const double f_rigid =
-      std::sqrt(m.sleeper.ballast_stiffness_vertical_N_per_m / (m.wheelset.mass_kg + m.sleeper.mass_kg)) /
-      (2.0 * kPi);
+  const double f_rigid = std::sqrt(m.sleeper.ballast_stiffness_vertical_N_per_m /
+                                   (m.wheelset.mass_kg + m.sleeper.mass_kg)) /
+                         (2.0 * kPi);
   ctx.results.writeJson(
       "summary.json",
       {{"type", "modes"},

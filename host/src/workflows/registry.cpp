@@ -4,10 +4,10 @@ namespace polywear {
 
 const std::vector<ExperimentType>& experimentTypes() {
   static const std::vector<ExperimentType> types = {
-      evolutionExperiment(),    simulateExperiment(),         growthRatioExperiment(),
-      compareWearExperiment(),  excitationSampleExperiment(), profileCheckExperiment(),
-      wearFrfExperiment(),      convergenceExperiment(),      linearityExperiment(),
-      contactPhaseExperiment(), wearMapExperiment(),          modesExperiment(),
+      evolutionExperiment(),     simulateExperiment(),         growthRatioExperiment(),
+      compareWearExperiment(),   excitationSampleExperiment(), profileCheckExperiment(),
+      wearFrfExperiment(),       convergenceExperiment(),      linearityExperiment(),
+      contactPhaseExperiment(),  wearMapExperiment(),          modesExperiment(),
       trackTendencyExperiment(),
   };
   return types;

@@ -139,4 +139,21 @@ std::optional<RunningMode> findModeNear(const std::vector<RunningMode>& modes, d
   return best;
 }
 
+std::string describeBoundary(const std::vector<RunningMode>& modes, double f_Hz,
+                             bool antisymmetric) {
+  const std::optional<RunningMode> nearest = findModeNear(modes, f_Hz, antisymmetric);
+  if (!nearest) return "";
+  if (std::abs(std::log(nearest->mode.undamped_frequency_Hz / f_Hz)) <= std::log(1.3))
+    return nearest->label;
+  const RunningMode *below = nullptr, *above = nullptr;
+  for (const RunningMode& m : modes) {
+    if (!m.oscillatory || m.antisymmetric != antisymmetric) continue;
+    const double fm = m.mode.undamped_frequency_Hz;
+    if (fm <= f_Hz && (!below || fm > below->mode.undamped_frequency_Hz)) below = &m;
+    if (fm > f_Hz && (!above || fm < above->mode.undamped_frequency_Hz)) above = &m;
+  }
+  if (below && above) return "between " + below->label + " and " + above->label;
+  return (below ? "above " + below->label : "below " + above->label);
+}
+
 }  // namespace polywear

@@ -46,4 +46,11 @@ among the antisymmetric ones or the symmetric ones; empty when there is none. **
 std::optional<RunningMode> findModeNear(const std::vector<RunningMode>& modes, double f_Hz,
                                         bool antisymmetric);
 
+/** What a boundary at f is labelled with: the label of the nearest mode of the symmetry
+when it lies within 30 % of f, else "between <mode below> and <mode above>" (the
+boundary is then no resonance of its own: the phase turns between two modes); empty
+when there is no mode of the symmetry. **/
+std::string describeBoundary(const std::vector<RunningMode>& modes, double f_Hz,
+                             bool antisymmetric);
+
 }  // namespace polywear

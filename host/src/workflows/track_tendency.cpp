@@ -15,8 +15,8 @@ feedback, for running and for the evolution loop of METHOD §3 (amplified update
 #include "workflows/frf_analysis.h"
 #include "workflows/registry.h"
 #include "workflows/running_modes.h"
-#include "workflows/wear_inputs.h"
 #include "workflows/sweep.h"
+#include "workflows/wear_inputs.h"
 #include "workflows/wheelset_probe.h"
 
 namespace polywear {
@@ -105,8 +105,8 @@ void check(const Json& config, Diagnostics& diag) {
       diag.add("/track_tendency/track/file", "source 'file' needs a PSD file");
     } else {
       std::string why;
-      const std::optional<CsvData> d =
-          CsvData::read(tr["file"].get<std::string>(), 64u << 20, &why);
+      const std::optional<report::CsvData> d =
+          report::CsvData::read(tr["file"].get<std::string>(), 64u << 20, &why);
       if (!d) {
         diag.add("/track_tendency/track/file", "cannot be read: " + why);
       } else if (!d->has("wavelength_m")) {
@@ -126,9 +126,9 @@ void check(const Json& config, Diagnostics& diag) {
           ++found;
           for (double s : d->numbers(psdColumn(k)))
             if (!(s >= 0.0)) {
-              diag.add("/track_tendency/track/file",
-                       psdColumn(k) + " must be >= 0 m²/(rad/m) in every row, got " +
-                           formatNumber(s));
+              diag.add(
+                  "/track_tendency/track/file",
+                  psdColumn(k) + " must be >= 0 m²/(rad/m) in every row, got " + formatNumber(s));
               break;
             }
         }
@@ -142,21 +142,22 @@ void check(const Json& config, Diagnostics& diag) {
   for (const char* name : {"initial_oor", "background_excitations"})
     for (std::size_t i = 0; i < t[name].size(); ++i)
       if (std::string(name) == "initial_oor" && t[name][i]["plugin"] != "oor")
-        diag.add("/track_tendency/initial_oor/" + std::to_string(i) + "/plugin",
-                 "must be 'oor' (the initial OOR of the wheels), got " +
-                     t[name][i]["plugin"].dump());
+        diag.add(
+            "/track_tendency/initial_oor/" + std::to_string(i) + "/plugin",
+            "must be 'oor' (the initial OOR of the wheels), got " + t[name][i]["plugin"].dump());
 }
 
 /** Variance of the track component in the band of order n on a wheel of circumference C
 (Ω from 2π(n − ½)/C to 2π(n + ½)/C), clipped to the track's band. **/
 class TrackSpectrum {
  public:
-  TrackSpectrum(const Json& t) : t_(t) {
+  explicit TrackSpectrum(const Json& t) : t_(t) {
     if (t["source"] == "fra") {
       fra_ = mechanics::findFraClass(t["fra_class"]);
     } else {
       std::string why;
-      const std::optional<CsvData> d = CsvData::read(t["file"].get<std::string>(), 64u << 20, &why);
+      const std::optional<report::CsvData> d =
+          report::CsvData::read(t["file"].get<std::string>(), 64u << 20, &why);
       if (!d) throw RunError("track PSD file: " + why);
       wavelength_ = d->numbers("wavelength_m");
       for (int k = 0; k < 4; ++k)
@@ -210,12 +211,6 @@ struct KindResult {
   std::vector<double> boundaries_Hz;
   frf::SpeedReport report;
 };
-
-std::vector<double> dB(const std::vector<double>& ms) {
-  std::vector<double> out;
-  for (double e : ms) out.push_back(e > 0.0 ? 10.0 * std::log10(e / 1e-12) : -300.0);
-  return out;
-}
 
 /** Orders sorted by a value, largest first. **/
 Json ranked(const std::vector<int>& orders, const std::vector<double>& value, std::size_t top) {
@@ -283,9 +278,9 @@ void run(RunContext& ctx) {
       },
       [&](std::size_t) {
         const std::size_t k = ++finished;
-        ctx.progress.update(static_cast<double>(k), std::to_string(k) + "/" +
-                                                        std::to_string(kinds.size()) +
-                                                        " kinds on this process");
+        ctx.progress.update(
+            static_cast<double>(k),
+            std::to_string(k) + "/" + std::to_string(kinds.size()) + " kinds on this process");
       });
   ctx.progress.finish();
 
@@ -340,13 +335,17 @@ void run(RunContext& ctx) {
     Json boundaries = Json::array();
     for (double fb : kr.boundaries_Hz) {
       const std::optional<RunningMode> m = findModeNear(modes.modes, fb, kr.kind.antisymmetric);
-      boundaries.push_back({{"frequency_Hz", std::round(fb * 100.0) / 100.0},
-                            {"order", std::round(fb * C / V * 100.0) / 100.0},
-                            {"mode", m ? Json(m->label) : Json(nullptr)}});
+      boundaries.push_back(
+          {{"frequency_Hz", std::round(fb * 100.0) / 100.0},
+           {"order", std::round(fb * C / V * 100.0) / 100.0},
+           {"mode",
+            m ? Json(describeBoundary(modes.modes, fb, kr.kind.antisymmetric)) : Json(nullptr)},
+           {"mode_frequency_Hz",
+            m ? Json(std::round(m->mode.undamped_frequency_Hz * 100.0) / 100.0) : Json(nullptr)}});
     }
     double largest_cross = 0.0;
-    for (double r : std::vector<double>(t_ratio.end() - static_cast<long>(kr.points.size()),
-                                        t_ratio.end()))
+    for (double r :
+         std::vector<double>(t_ratio.end() - static_cast<long>(kr.points.size()), t_ratio.end()))
       if (std::isfinite(r)) largest_cross = std::max(largest_cross, r);
     kinds_summary[kr.kind.name] = {
         {"label", kr.kind.label},
@@ -417,13 +416,15 @@ void run(RunContext& ctx) {
       double q = 0.0;
       std::array<double, 4> by = {0, 0, 0, 0};
       for (const KindResult& kr : results) {
-        if (kr.kind.track_component < 0) continue;
+        // Only the part a kind writes into by symmetry: what an antisymmetric input leaves
+        // in the mean of the wheels is of second order in its amplitude (the wear is
+        // quadratic in the creepage it causes), not a transfer (METHOD §12).
+        if (kr.kind.track_component < 0 || kr.kind.antisymmetric != (part == 1)) continue;
         // Mean square of the component's order-n amplitude over one revolution of track:
         // twice the variance in the order's band (a sinusoid of amplitude A has variance
         // A²/2); its wear in this part is |G|² times that, per revolution.
         const double a2 = 2.0 * spectrum.bandVariance(kr.kind.track_component, n, C);
-        const frf::Complex G = kr.kind.antisymmetric == (part == 1) ? kr.points[i].transfer[0]
-                                                                    : kr.points[i].transfer[1];
+        const frf::Complex G = kr.points[i].transfer[0];
         by[static_cast<std::size_t>(kr.kind.track_component)] = std::norm(G) * a2;
         q += std::norm(G) * a2;
       }
@@ -449,8 +450,8 @@ void run(RunContext& ctx) {
     change_loop.push_back(w0[i] > 0.0 ? 10.0 * std::log10(wloop[i] / w0[i])
                                       : std::numeric_limits<double>::infinity());
     // Expected growth rate of the mean square at the initial OOR, per 1e6 revolutions.
-    const double dms = feedback[0][i] * s0_ms[0][i] + forcing[0][i] + feedback[1][i] * s0_ms[1][i] +
-                       forcing[1][i];
+    const double dms =
+        feedback[0][i] * s0_ms[0][i] + forcing[0][i] + feedback[1][i] * s0_ms[1][i] + forcing[1][i];
     rate_dB.push_back(w0[i] > 0.0 ? 10.0 / std::log(10.0) * 1e6 * dms / w0[i]
                                   : std::numeric_limits<double>::infinity());
   }
@@ -470,23 +471,26 @@ void run(RunContext& ctx) {
       ind.add(p + "_forcing_" + kComponents[comp] + "_m2_per_revolution", forcing_by[part][comp]);
     ind.add(p + "_forcing_m2_per_revolution", forcing[part]);
   }
-  ind.add("wheel_initial_amplitude_m", [&] {
-       std::vector<double> v;
-       for (double e : w0) v.push_back(std::sqrt(e));
-       return v;
-     }())
+  ind.add("wheel_initial_amplitude_m",
+          [&] {
+            std::vector<double> v;
+            for (double e : w0) v.push_back(std::sqrt(e));
+            return v;
+          }())
       .add("expected_growth_dB_per_1e6_revolutions", rate_dB)
-      .add("running_rms_amplitude_m", [&] {
-        std::vector<double> v;
-        for (double e : wrun) v.push_back(std::sqrt(e));
-        return v;
-      }())
+      .add("running_rms_amplitude_m",
+           [&] {
+             std::vector<double> v;
+             for (double e : wrun) v.push_back(std::sqrt(e));
+             return v;
+           }())
       .add("running_change_dB", change_run)
-      .add("loop_rms_amplitude_m", [&] {
-        std::vector<double> v;
-        for (double e : wloop) v.push_back(std::sqrt(e));
-        return v;
-      }())
+      .add("loop_rms_amplitude_m",
+           [&] {
+             std::vector<double> v;
+             for (double e : wloop) v.push_back(std::sqrt(e));
+             return v;
+           }())
       .add("loop_change_dB", change_loop);
   ctx.results.writeCsv("indicator.csv", ind);
 

@@ -139,10 +139,10 @@ void writeFigures(RunContext& ctx, const std::vector<double>& f, const std::vect
     const std::string file = fig.addData("curve", t);
     const std::string ufile = fu.empty() ? std::string() : fig.addData("unstable", tu);
     auto unstablePlot = [&](int col) {
-      return ufile.empty() ? std::string()
-                           : ", " + gnuplotQuote(ufile) + " using 1:" + std::to_string(col) +
-                                 " with points pt 2 ps 1.2 lc rgb \"#d62728\" title " +
-                                 unstable_title;
+      return ufile.empty()
+                 ? std::string()
+                 : ", " + gnuplotQuote(ufile) + " using 1:" + std::to_string(col) +
+                       " with points pt 2 ps 1.2 lc rgb \"#d62728\" title " + unstable_title;
     };
     fig.setScript(
         "set multiplot layout 2,1\n" + bands + "set title " +
@@ -232,8 +232,8 @@ void run(RunContext& ctx) {
   ps.settling_s = settle;
   ps.revolutions = revolutions;
   ps.points = M;
-  const frf::Probe probe = makeWearProbe(c, ctx.plugins, ctx.config["wear"],
-                                         wearFrfKindName(channel, anti_phase), ps);
+  const frf::Probe probe =
+      makeWearProbe(c, ctx.plugins, ctx.config["wear"], wearFrfKindName(channel, anti_phase), ps);
   const frf::ProbeRunner runner =
       makeSweepRunner(ctx.options.jobs, ctx.progress, "wear_frf " + method);
 
@@ -321,14 +321,15 @@ void run(RunContext& ctx) {
   Json boundary_modes_json = Json::array();
   for (double fb : boundaries) {
     const double V = method == "speed_sweep" ? fb * C / s["order"].get<double>() : c.speed_m_s();
-    const std::optional<RunningMode> m =
-        findModeNear(calcRunningModes(c, ctx.plugins, V).modes, fb, anti_phase);
-    boundary_modes.push_back(m ? m->label : std::string());
+    const std::vector<RunningMode> modes = calcRunningModes(c, ctx.plugins, V).modes;
+    const std::optional<RunningMode> m = findModeNear(modes, fb, anti_phase);
+    const std::string label = describeBoundary(modes, fb, anti_phase);
+    boundary_modes.push_back(label);
     boundary_modes_json.push_back(
         {{"frequency_Hz", std::round(fb * 100.0) / 100.0},
-         {"mode", m ? Json(m->label) : Json(nullptr)},
-         {"mode_frequency_Hz", m ? Json(std::round(m->mode.undamped_frequency_Hz * 100.0) / 100.0)
-                                 : Json(nullptr)},
+         {"mode", m ? Json(label) : Json(nullptr)},
+         {"mode_frequency_Hz",
+          m ? Json(std::round(m->mode.undamped_frequency_Hz * 100.0) / 100.0) : Json(nullptr)},
          {"damping_ratio", m ? Json(m->mode.damping_ratio) : Json(nullptr)}});
   }
   // The wheelset's linear critical speed, scanned up to twice the fastest point.
@@ -407,7 +408,8 @@ void run(RunContext& ctx) {
       {"boundary_frequencies_Hz", rounded(boundaries, 100.0)},
       {"boundary_modes", boundary_modes_json},
       {"speeds", speeds},
-      {"stable", [&] {
+      {"stable",
+       [&] {
          Json j = Json::array();
          for (double v : stable_flag) j.push_back(v > 0.0);
          return j;

@@ -106,8 +106,8 @@ frf::Probe makeWearProbe(const SimulationCase& c, const PluginHost& host, const 
     Json sections = wearInputSections(host, kind, e, C);
     for (const Json& b : s.background) sections.push_back(b);
     const ProbeOutput out = runWheelsetProbe(ce, host, wear, sections, o);
-    const std::vector<double> mean = wheelAverage(out, 0, 1.0), half_difference =
-                                                                   wheelAverage(out, 0, -1.0);
+    const std::vector<double> mean = wheelAverage(out, 0, 1.0),
+                              half_difference = wheelAverage(out, 0, -1.0);
     frf::ProbeGrids g;
     g.excitation = scaled(wheelAverage(out, 1, reading.right_sign), reading.scale);
     g.responses = antisymmetric ? std::vector<std::vector<double>>{half_difference, mean}

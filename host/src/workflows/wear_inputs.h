@@ -28,8 +28,8 @@ const std::vector<std::string>& wearInputKindNames();
 
 /** A kind of input, and the wear_frf channels (oor | rail, in or anti-phase). **/
 struct WearInputKind {
-  std::string name;         ///< "oor", "oor_anti_phase", "vertical", "cross_level", ...
-  std::string label;        ///< "vertical rail irregularity"
+  std::string name;            ///< "oor", "oor_anti_phase", "vertical", "cross_level", ...
+  std::string label;           ///< "vertical rail irregularity"
   bool antisymmetric = false;  ///< writes into (W_L − W_R)/2
   /** The track component of track_psd.h it is (−1: a wheel OOR, or the rail-height
   half-difference of wear_frf's anti-phase rail). **/

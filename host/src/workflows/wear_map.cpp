@@ -78,9 +78,9 @@ void check(const Json& config, Diagnostics& diag) {
     diag.add("/wear_map/first_order", "must not exceed last_order (" + m["last_order"].dump() +
                                           "), got " + m["first_order"].dump());
   if (2 * m["last_order"].get<int>() >= m["points_per_revolution"].get<int>())
-    diag.add("/wear_map/last_order",
-             "must be below points_per_revolution / 2 (" +
-                 std::to_string(m["points_per_revolution"].get<int>() / 2) + ")");
+    diag.add("/wear_map/last_order", "must be below points_per_revolution / 2 (" +
+                                         std::to_string(m["points_per_revolution"].get<int>() / 2) +
+                                         ")");
   for (std::size_t i = 0; i < m["tractions"].size(); ++i) {
     const Json& t = m["tractions"][i];
     if (t["mode"] == "torque" && t["torque_Nm"].get<double>() == 0.0)
@@ -201,7 +201,8 @@ PointReport reportOf(const MapPoint& p, double C, int max_order, bool antisymmet
   if (label_modes)
     for (double fb : r.boundaries_Hz) {
       const std::optional<RunningMode> m = findModeNear(p.modes, fb, antisymmetric);
-      r.boundary_modes.push_back(m ? m->label : std::string("(no oscillatory mode)"));
+      const std::string d = describeBoundary(p.modes, fb, antisymmetric);
+      r.boundary_modes.push_back(d.empty() ? std::string("(no oscillatory mode)") : d);
       r.boundary_mode_Hz.push_back(m ? m->mode.undamped_frequency_Hz
                                      : std::numeric_limits<double>::quiet_NaN());
     }
@@ -210,7 +211,8 @@ PointReport reportOf(const MapPoint& p, double C, int max_order, bool antisymmet
 
 Json rounded(const std::vector<double>& v, double per) {
   Json j = Json::array();
-  for (double x : v) j.push_back(std::isfinite(x) ? Json(std::round(x * per) / per) : Json(nullptr));
+  for (double x : v)
+    j.push_back(std::isfinite(x) ? Json(std::round(x * per) / per) : Json(nullptr));
   return j;
 }
 
@@ -228,8 +230,8 @@ std::map<double, double> halfWidths(std::vector<double> v) {
 }
 
 void writeFigures(RunContext& ctx, const std::vector<std::vector<PointReport>>& cases,
-                  const std::vector<std::string>& labels, double C, int first_order,
-                  int last_order, const std::string& what) {
+                  const std::vector<std::string>& labels, double C, int first_order, int last_order,
+                  const std::string& what) {
   const char* colours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const std::vector<PointReport>& pts = cases[k];
@@ -250,18 +252,12 @@ void writeFigures(RunContext& ctx, const std::vector<std::vector<PointReport>>& 
       for (std::size_t b = 0; b < p.boundaries_Hz.size(); ++b) {
         bv.push_back(p.speed_kmh);
         bn.push_back(p.boundaries_Hz[b] * C / (p.speed_kmh / 3.6));
-        if (b < p.boundary_modes.size() && std::isfinite(p.boundary_mode_Hz[b])) {
-          const std::string& lab = p.boundary_modes[b];
-          mode_f[lab.substr(0, lab.rfind(','))].push_back(p.boundary_mode_Hz[b]);
-        }
+        if (b < p.boundary_modes.size()) mode_f[p.boundary_modes[b]].push_back(p.boundaries_Hz[b]);
       }
     }
     if (v.empty()) continue;
     CsvTable cells;
-    cells.add("speed_kmh", v)
-        .add("order", n)
-        .add("half_width_kmh", dvv)
-        .add("tendency", et);
+    cells.add("speed_kmh", v).add("order", n).add("half_width_kmh", dvv).add("tendency", et);
     CsvTable bounds;
     bounds.add("speed_kmh", bv).add("boundary_order", bn);
     const std::string stem = cases.size() > 1 ? "wear_map_" + std::to_string(k + 1) : "wear_map";
@@ -274,11 +270,14 @@ void writeFigures(RunContext& ctx, const std::vector<std::vector<PointReport>>& 
       plot += ", " + gnuplotQuote(fig.addData("boundaries", bounds)) +
               " using 1:2 with points pt 7 ps 0.6 lc rgb \"black\" title \"boundary (sign "
               "change) at each speed\"";
-    // The fixed-frequency curves n = f C / V of the modes nearest to the boundaries.
+    // Each family of boundaries with the same label, drawn as the fixed-frequency curve
+    // n = f_b C / V of its median frequency: where the points follow it, the boundary is
+    // a fixed frequency. Families seen at fewer than three speeds are left as points.
     const double v_lo = *std::min_element(speeds.begin(), speeds.end());
     const double v_hi = *std::max_element(speeds.begin(), speeds.end());
     int c = 1;
     for (auto& [name, fs] : mode_f) {
+      if (fs.size() < 3) continue;
       std::sort(fs.begin(), fs.end());
       const double fm = fs[fs.size() / 2];
       std::vector<double> cv, cn;
@@ -294,8 +293,8 @@ void writeFigures(RunContext& ctx, const std::vector<std::vector<PointReport>>& 
       curve.add("speed_kmh", cv).add("order", cn);
       plot += ", " + gnuplotQuote(fig.addData("mode_" + std::to_string(c), curve)) +
               " using 1:2 with lines lw 2 dt 2 lc rgb \"" + colours[c % 6] + "\" title " +
-              gnuplotQuote(name + ", " + formatNumber(std::round(fm * 10.0) / 10.0) +
-                           " Hz: n = f C / V");
+              gnuplotQuote("n = f_b C / V, f_b = " + formatNumber(std::round(fm * 10.0) / 10.0) +
+                           " Hz (median of " + std::to_string(fs.size()) + " speeds): " + name);
       ++c;
     }
     fig.setScript(
@@ -331,8 +330,8 @@ void writeFigures(RunContext& ctx, const std::vector<std::vector<PointReport>>& 
             "\" title " + gnuplotQuote(labels[k]);
   }
   if (plot.empty()) return;
-  fig.setScript("set title " + gnuplotQuote("Dominant order (largest tendency) against speed, " +
-                                            what) +
+  fig.setScript("set title " +
+                gnuplotQuote("Dominant order (largest tendency) against speed, " + what) +
                 "\nset xlabel \"speed [km/h]\"\nset ylabel \"dominant order\"\nset grid\nset "
                 "yrange [0:" +
                 formatNumber(last_order + 1) + "]\nset key top right\n" + plot + "\n");
@@ -394,9 +393,9 @@ void run(RunContext& ctx) {
       },
       [&](std::size_t) {
         const std::size_t k = ++finished;
-        ctx.progress.update(static_cast<double>(k), std::to_string(k) + "/" +
-                                                        std::to_string(nv * nt) +
-                                                        " points on this process");
+        ctx.progress.update(
+            static_cast<double>(k),
+            std::to_string(k) + "/" + std::to_string(nv * nt) + " points on this process");
       });
   ctx.progress.finish();
 

@@ -24,22 +24,29 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/** The reference model without its dampers, on ballast of the given stiffness (the
+contact geometry table is built once). **/
 model::VehicleModel undampedModel(double ballast_stiffness) {
-  Json m = {{"wheelset", {{"mass_kg", 3562}}},
-            {"primary_suspension",
-             {{"preload_N", 105000},
-              {"stiffness_longitudinal_N_per_m", 3.6e7},
-              {"stiffness_lateral_N_per_m", 4.8e6},
-              {"stiffness_vertical_N_per_m", 2.9e6},
-              {"damping_vertical_N_s_per_m", 0.0}}},
-            {"sleeper",
-             {{"mass_kg", 308},
-              {"ballast_stiffness_vertical_N_per_m", ballast_stiffness},
-              {"ballast_damping_vertical_N_s_per_m", 0.0}}}};
-  Diagnostics d;
-  validateSchema(model::vehicleModelSchema(), m, "", d, SchemaContext{});
-  EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.items()[0].str());
-  return model::buildVehicleModel(m);
+  static const model::VehicleModel base = [] {
+    Json m = {{"wheelset", {{"mass_kg", 3562}}},
+              {"primary_suspension",
+               {{"preload_N", 105000},
+                {"stiffness_longitudinal_N_per_m", 3.6e7},
+                {"stiffness_lateral_N_per_m", 4.8e6},
+                {"stiffness_vertical_N_per_m", 2.9e6},
+                {"damping_vertical_N_s_per_m", 0.0}}},
+              {"sleeper",
+               {{"mass_kg", 308},
+                {"ballast_stiffness_vertical_N_per_m", 5.4e8},
+                {"ballast_damping_vertical_N_s_per_m", 0.0}}}};
+    Diagnostics d;
+    validateSchema(model::vehicleModelSchema(), m, "", d, SchemaContext{});
+    EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.items()[0].str());
+    return model::buildVehicleModel(m);
+  }();
+  model::VehicleModel m = base;
+  m.sleeper.ballast_stiffness_vertical_N_per_m = ballast_stiffness;
+  return m;
 }
 
 struct TwoMass {
@@ -62,8 +69,7 @@ struct Case {
 Case linearise(const model::VehicleModel& m, double speed_m_s) {
   static PluginHost host{{MODEL_FIXTURE_DIR}};
   auto contact = [] {
-    return host.createContact(
-        Json{{"plugin", "fixture_hertz_linear"}, {"params", Json::object()}});
+    return host.createContact(Json{{"plugin", "fixture_hertz_linear"}, {"params", Json::object()}});
   };
   model::RunSettings run;
   run.speed_m_s = speed_m_s;
@@ -111,6 +117,23 @@ TEST(RunningModes, VerticalModesOfTheReferenceTrackAreThoseOfTheTwoMassSystem) {
   // With the dampers out, only the creep forces damp the vertical motion (through the
   // contact angle): a lightly damped mode.
   EXPECT_LT(p2.mode.damping_ratio, 0.02);
+}
+
+TEST(RunningModes, TheWheelsetRollsForeAndAftOnItsLongitudinalPrimarySprings) {
+  // Rolling without slip ties the spin to the longitudinal motion (the creep stiffness is
+  // far above the springs'), so the wheelset's spin inertia adds I/r0² to its mass:
+  // f = √(2 k_x / (m_w + I_spin / r0²)) / 2π (hand calculation), lightly damped by creep.
+  const model::VehicleModel m = undampedModel(5.4e8);
+  const Case c = linearise(m, 70.0 / 3.6);
+  const double r0 = m.geometry->centredRollingRadius();
+  const double hand =
+      std::sqrt(2 * 3.6e7 / (3562.0 + m.wheelset.spin_inertia_kg_m2 / (r0 * r0))) / (2 * kPi);
+  const RunningMode x = nearest(c.modes, hand);
+  std::printf("longitudinal %.4f Hz (hand %.4f Hz), damping ratio %.4f, '%s'\n",
+              x.mode.undamped_frequency_Hz, hand, x.mode.damping_ratio, x.name.c_str());
+  EXPECT_NEAR(x.mode.undamped_frequency_Hz, hand, 0.005 * hand);
+  EXPECT_NE(x.name.find("longitudinal and spin"), std::string::npos) << x.name;
+  EXPECT_LT(x.mode.damping_ratio, 0.05);
 }
 
 TEST(RunningModes, OnASoftTrackTheLowestModeIsTheBounceOnThePrimarySuspension) {

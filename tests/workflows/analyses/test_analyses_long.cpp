@@ -59,19 +59,15 @@ TEST_P(AnalysesLong, RunsAndWritesItsSummaryAndFigures) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(ExperimentFiles, AnalysesLong,
-                         ::testing::Values("wear_frf_oor", "wear_frf_rail",
-                                           "wear_frf_multi_order_70kmh",
-                                           "wear_frf_multi_order_120kmh",
-                                           "convergence_rail_c_over_5p3", "convergence_fra_class5",
-                                           "linearity_measured_oor_white_noise",
-                                           "contact_phase_order5",
-                                           "contact_phase_order18_120kmh",
-                                           "wear_map_reference_40_200kmh",
-                                           "wear_map_traction_braking", "modes_reference",
-                                           "track_tendency_fra5_vertical_70kmh",
-                                           "track_tendency_fra5_full_70kmh",
-                                           "track_tendency_fra5_full_on_track_70kmh"));
+INSTANTIATE_TEST_SUITE_P(
+    ExperimentFiles, AnalysesLong,
+    ::testing::Values("wear_frf_oor", "wear_frf_rail", "wear_frf_multi_order_70kmh",
+                      "wear_frf_multi_order_120kmh", "convergence_rail_c_over_5p3",
+                      "convergence_fra_class5", "linearity_measured_oor_white_noise",
+                      "contact_phase_order5", "contact_phase_order18_120kmh",
+                      "wear_map_reference_40_200kmh", "wear_map_traction_braking",
+                      "modes_reference", "track_tendency_fra5_vertical_70kmh",
+                      "track_tendency_fra5_full_70kmh", "track_tendency_fra5_full_on_track_70kmh"));
 
 }  // namespace
 }  // namespace polywear

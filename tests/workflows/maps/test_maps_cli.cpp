@@ -131,20 +131,23 @@ TEST_F(Maps, ModesAt70KmhIncludeP2) {
 }
 
 TEST_F(Maps, TrackTendencyOfThreeKindsWritesItsContract) {
-  const Json s = run("track_tendency_fra5_full_70kmh.json", "kinds",
-                     {R"(track_tendency.inputs=["oor","cross_level","gauge"])",
-                      "track_tendency.last_order=8", "track_tendency.revolutions=1",
-                      "track_tendency.settling_s=0.3"},
-                     2);
+  const Json s =
+      run("track_tendency_fra5_full_70kmh.json", "kinds",
+          {R"(track_tendency.inputs=["oor","cross_level","gauge"])", "track_tendency.last_order=8",
+           "track_tendency.revolutions=1", "track_tendency.settling_s=0.3"},
+          2);
   ASSERT_TRUE(s.is_object());
   EXPECT_EQ(s["type"], "track_tendency");
   for (const char* k : {"oor", "cross_level", "gauge"}) {
     ASSERT_TRUE(s["inputs"].contains(k)) << k;
     EXPECT_TRUE(s["inputs"][k].contains("growing_orders"));
-    // The input writes into the part of the wear its symmetry says: the other part is
-    // round-off.
-    EXPECT_LT(s["inputs"][k]["largest_other_part_ratio"].get<double>(), 1e-3) << k;
+    EXPECT_TRUE(s["inputs"][k].contains("largest_other_part_ratio"));
   }
+  // A mirror-symmetric input (OOR in phase, gauge) leaves no left-right difference of
+  // the wear at any order of its amplitude: the other part is round-off. (Cross level
+  // leaves a mean part of second order, which is not checked here.)
+  for (const char* k : {"oor", "gauge"})
+    EXPECT_LT(s["inputs"][k]["largest_other_part_ratio"].get<double>(), 1e-6) << k;
   EXPECT_EQ(s["prediction"]["loop_change_dB"].size(), 8u);
   EXPECT_TRUE(fs::exists(dir / "kinds" / "indicator.csv"));
   expectFigure("kinds", "indicator");
@@ -157,10 +160,8 @@ TEST_F(Maps, BadInputExitsTwoWithTheJsonPath) {
   };
   const std::vector<Bad> cases = {
       {"wear_map_reference_40_200kmh.json", "wear_map.speeds_kmh=[]", "/wear_map/speeds_kmh"},
-      {"wear_map_reference_40_200kmh.json", "wear_map.speeds_kmh=[70,0]",
-       "/wear_map/speeds_kmh/1"},
-      {"wear_map_reference_40_200kmh.json", "wear_map.speeds_kmh=[-40]",
-       "/wear_map/speeds_kmh/0"},
+      {"wear_map_reference_40_200kmh.json", "wear_map.speeds_kmh=[70,0]", "/wear_map/speeds_kmh/1"},
+      {"wear_map_reference_40_200kmh.json", "wear_map.speeds_kmh=[-40]", "/wear_map/speeds_kmh/0"},
       {"modes_reference.json", "modes.speeds_kmh=[]", "/modes/speeds_kmh"},
       {"track_tendency_fra5_full_70kmh.json", R"(track_tendency.inputs=["oor","rail_tilt"])",
        "/track_tendency/inputs/1"}};
