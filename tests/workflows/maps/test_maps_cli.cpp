@@ -164,7 +164,9 @@ TEST_F(Maps, BadInputExitsTwoWithTheJsonPath) {
       {"wear_map_reference_40_200kmh.json", "wear_map.speeds_kmh=[-40]", "/wear_map/speeds_kmh/0"},
       {"modes_reference.json", "modes.speeds_kmh=[]", "/modes/speeds_kmh"},
       {"track_tendency_fra5_full_70kmh.json", R"(track_tendency.inputs=["oor","rail_tilt"])",
-       "/track_tendency/inputs/1"}};
+       "/track_tendency/inputs/1"},
+      {"track_tendency_fra5_full_70kmh.json", "track_tendency.track.source=file",
+       "/track_tendency/track/file"}};
   int k = 0;
   for (const Bad& b : cases) {
     const std::string out = "bad" + std::to_string(k++);
