@@ -13,6 +13,7 @@ range, and nothing is solved (exit 2). **/
 #include "geometry/contact_geometry.h"
 #include "plugins/plugin_host.h"
 #include "polywear/values.h"
+#include "workflows/contact_input.h"
 
 namespace polywear {
 
@@ -22,10 +23,6 @@ Json contactCaseSchema();
 /** Reads and validates a case file, defaults filled in. Throws InputError listing every
 problem. **/
 Json loadContactCase(const std::filesystem::path& file, const PluginHost& plugins);
-
-/** The plug-in input of a validated case; with profiles, `found` (if not null) receives
-the contact point the geometry found. **/
-ContactInput contactInputOf(const Json& contact_case, geometry::WheelRailContact* found = nullptr);
 
 /** Solves a case and prints it (text or JSON); with `fields_dir`, writes the patch
 fields as CSV and a figure there. Returns the exit status. **/

@@ -315,18 +315,21 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
     return;
   }
   const ContactOutput& o = rec.output;
+  // A model that does not compute the spin moment reports NaN (values.h; Polach's method
+  // gives none): it applies no moment. Any other non-finite value is a failure.
   if (!std::isfinite(o.normal_force_N) || !std::isfinite(o.force_longitudinal_N) ||
-      !std::isfinite(o.force_lateral_N) || !std::isfinite(o.spin_moment_Nm)) {
+      !std::isfinite(o.force_lateral_N) || std::isinf(o.spin_moment_Nm)) {
     fail(std::string("contact plug-in '") + c.info().name + "' (" + c.info().file.string() +
          ") returned a non-finite force " + where(t, x_track) + " (N = " +
          formatNumber(o.normal_force_N) + " N, Fx = " + formatNumber(o.force_longitudinal_N) +
-         " N, Fy = " + formatNumber(o.force_lateral_N) + " N)");
+         " N, Fy = " + formatNumber(o.force_lateral_N) +
+         " N, Mz = " + formatNumber(o.spin_moment_Nm) + " N m)");
     rec.output = ContactOutput{};
     return;
   }
   rec.force_G =
       o.normal_force_N * Vec3(n) + o.force_longitudinal_N * Vec3(x_C) + o.force_lateral_N * y_C;
-  rec.moment_G = o.spin_moment_Nm * Vec3(n);
+  rec.moment_G = (std::isnan(o.spin_moment_Nm) ? 0.0 : o.spin_moment_Nm) * Vec3(n);
 }
 
 namespace {
@@ -584,8 +587,8 @@ std::vector<WheelsetSystem::Coordinate> WheelsetSystem::coordinates() const {
   }
   if (model_.rail_pads.enabled)
     for (int side = 0; side < 2; ++side)
-      c.push_back({side == 0 ? "left_rail" : "right_rail", "vertical", "m", im.rq[side],
-                   im.ru[side]});
+      c.push_back(
+          {side == 0 ? "left_rail" : "right_rail", "vertical", "m", im.rq[side], im.ru[side]});
   return c;
 }
 

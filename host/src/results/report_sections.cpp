@@ -1072,6 +1072,221 @@ void contactPhaseOverlay(const std::vector<ComparedRun>& runs, ReportPage& page)
   page.endSection();
 }
 
+// --- compare_contact -------------------------------------------------------------------
+
+std::vector<std::string> compareContactLabels(const ReportFolder& f) {
+  std::vector<std::string> out;
+  if (const Json* l = f.find("/labels"); l && l->is_array())
+    for (const Json& v : *l) out.push_back(v.is_string() ? v.get<std::string>() : v.dump());
+  return out;
+}
+
+std::vector<KeyNumber> compareContactKeyNumbers(const ReportFolder& f) {
+  std::vector<KeyNumber> k = {
+      {"speed", summaryCell(f, "/speed_kmh", "km/h")},
+      {"μN of the creep curves", summaryCell(f, "/creep_contact/muN_N", "N")}};
+  const std::vector<std::string> labels = compareContactLabels(f);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const std::string p = "/models/" + str(i);
+    if (f.find(p + "/frf")) {
+      k.push_back({labels[i] + ": dominant order", summaryCell(f, p + "/frf/dominant_order")});
+      k.push_back({labels[i] + ": boundary frequencies",
+                   summaryCell(f, p + "/frf/boundary_frequencies_Hz", "Hz")});
+    }
+    if (f.find(p + "/creep"))
+      k.push_back({labels[i] + ": one solution", summaryCell(f, p + "/creep/solve_time_us", "µs")});
+  }
+  return k;
+}
+
+/** The curves of creep_curves.csv for one curve name, one series per model. **/
+Json creepChart(const ReportFolder& f, const CsvData& t, const std::string& curve,
+                const std::string& x_column, double x_scale, const std::string& y_column,
+                double y_sign, const std::string& title, const std::string& x_label,
+                const std::string& y_label) {
+  const std::vector<std::string> model = t.text("model"), name = t.text("curve");
+  const std::vector<double> x = t.numbers(x_column), y = t.numbers(y_column);
+  Json all = Json::array();
+  for (const std::string& label : compareContactLabels(f)) {
+    std::vector<double> xs, ys;
+    for (std::size_t r = 0; r < model.size() && r < name.size() && r < x.size() && r < y.size();
+         ++r)
+      if (model[r] == label && name[r] == curve) {
+        xs.push_back(x[r] * x_scale);
+        ys.push_back(y_sign * y[r]);
+      }
+    all.push_back(series(label, xs, ys, "line"));
+  }
+  Json spec = linesSpec(title, axis(x_label), axis(y_label), all);
+  spec["toggle_group"] = "models";
+  return spec;
+}
+
+void compareContactSection(SectionContext& ctx) {
+  const ReportFolder& f = ctx.folder;
+  const std::vector<std::string> labels = compareContactLabels(f);
+  if (labels.empty()) {
+    ctx.missing("The models", "labels");
+    return;
+  }
+  if (f.find("/creep_contact")) {
+    ctx.page.beginSection("Creep curves at one contact", "creep");
+    ctx.page.paragraph(
+        "Every model on the same contact: N = " +
+        formatShort(numberAt(f, "/creep_contact/normal_force_N")) +
+        " N, a = " + formatShort(numberAt(f, "/creep_contact/semi_axes_m/a") * 1e3) +
+        " mm, b = " + formatShort(numberAt(f, "/creep_contact/semi_axes_m/b") * 1e3) +
+        " mm, μ = " + formatShort(numberAt(f, "/creep_contact/friction_coefficient")) +
+        ". Kalker's linear force alone reaches μN at ξ* = " +
+        formatShort(numberAt(f, "/creep_contact/saturation_creepage/longitudinal")) +
+        ", η* = " + formatShort(numberAt(f, "/creep_contact/saturation_creepage/lateral")) +
+        ", φ* = " + formatShort(numberAt(f, "/creep_contact/saturation_creepage/spin_1_per_m")) +
+        " 1/m. The initial slope of a model is written as an effective coefficient on its own "
+        "ellipse, next to Kalker's (ratio 1: the linear theory).");
+    std::vector<std::vector<Cell>> rows;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const std::string p = "/models/" + str(i) + "/creep";
+      rows.push_back({textCell(labels[i]), summaryCell(f, p + "/initial_slope/C11/ratio"),
+                      summaryCell(f, p + "/initial_slope/C22/ratio"),
+                      summaryCell(f, p + "/initial_slope/C23_lateral_force/ratio"),
+                      summaryCell(f, p + "/initial_slope/C23_spin_moment/ratio"),
+                      summaryCell(f, p + "/initial_slope/C33/ratio"),
+                      summaryCell(f, p + "/saturation/longitudinal/full_slip_over_muN"),
+                      summaryCell(f, p + "/saturation/lateral/full_slip_over_muN"),
+                      summaryCell(f, p + "/saturation/combined/full_slip_over_muN"),
+                      summaryCell(f, p + "/spin_peak_lateral_force_over_muN"),
+                      summaryCell(f, p + "/solve_time_us", "µs")});
+    }
+    ctx.page.table({"model", "C11 / Kalker", "C22 / Kalker", "C23 (Fy of φ) / Kalker",
+                    "C23 (Mz of η) / Kalker", "C33 / Kalker", "|F|/μN full slip: ξ", "η",
+                    "combined", "spin: peak |Fy|/μN", "one solution"},
+                   rows,
+                   "Initial slopes against Kalker's coefficients, saturation and cost "
+                   "(creep_table.csv has the coefficients themselves)");
+    std::string why;
+    const std::optional<CsvData> t = f.csv("creep_curves.csv", &why);
+    if (t && t->has("model") && t->has("curve") && t->has("resultant_over_muN")) {
+      ctx.page.beginRow();
+      ctx.page.chart(creepChart(f, *t, "longitudinal", "creepage_longitudinal", 1e3,
+                                "force_longitudinal_over_muN", -1.0, "Longitudinal creepage alone",
+                                "ξ [‰]", "−Fx / μN"),
+                     "small");
+      ctx.page.chart(creepChart(f, *t, "lateral", "creepage_lateral", 1e3, "force_lateral_over_muN",
+                                -1.0, "Lateral creepage alone", "η [‰]", "−Fy / μN"),
+                     "small");
+      ctx.page.endRow();
+      ctx.page.beginRow();
+      ctx.page.chart(
+          creepChart(f, *t, "spin", "creepage_spin_1_per_m", 1.0, "force_lateral_over_muN", -1.0,
+                     "Spin alone: lateral force", "φ [1/m]", "−Fy / μN"),
+          "small");
+      ctx.page.chart(creepChart(f, *t, "combined", "path_position", 1.0, "resultant_over_muN", 1.0,
+                                "Combined path (creepage = s × its end)", "s", "|F| / μN"),
+                     "small");
+      ctx.page.endRow();
+    } else {
+      ctx.page.note("The interactive creep curves are not shown: " +
+                    (t ? std::string("creep_curves.csv lacks its columns") : why) + ".");
+    }
+    ctx.figure("creep_curves", "Creep curves of every model (gnuplot)");
+    ctx.figure("solve_cost", "Wall time of one contact solution per model");
+    ctx.page.endSection();
+  }
+  if (f.find("/frf")) {
+    ctx.page.beginSection("Wear FRF and growing orders per model", "frf");
+    std::vector<std::vector<Cell>> rows;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const std::string p = "/models/" + str(i) + "/frf";
+      rows.push_back({textCell(labels[i]), summaryCell(f, p + "/boundary_frequencies_Hz", "Hz"),
+                      summaryCell(f, p + "/boundary_orders"), summaryCell(f, p + "/growing_orders"),
+                      summaryCell(f, p + "/dominant_order"), summaryCell(f, p + "/max_amplitude"),
+                      summaryCell(f, p + "/mean_wear_depth_m", "m"), summaryCell(f, p + "/stable"),
+                      summaryCell(f, p + "/critical_speed_kmh", "km/h")});
+    }
+    ctx.page.table(
+        {"model", "boundary frequencies", "boundary orders", "growing orders", "dominant order",
+         "largest |H|", "mean wear per passage", "stable running state", "linear critical speed"},
+        rows, "Per model at " + formatShort(numberAt(f, "/speed_kmh")) + " km/h");
+    const std::vector<double> freq = numbersAt(f, "/frf/frequency_Hz"),
+                              order = numbersAt(f, "/frf/order");
+    Json tendency = Json::array(), amplitude = Json::array();
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      Json s = series(labels[i], freq, numbersAt(f, "/frf/tendency/" + str(i)));
+      s["extra"] = {{"order", order}};
+      tendency.push_back(s);
+      amplitude.push_back(series(labels[i], freq, numbersAt(f, "/frf/amplitude/" + str(i))));
+    }
+    Json spec =
+        linesSpec("Evolution tendency per model, each normalised (> 0: the order grows)",
+                  axis("frequency [Hz]"),
+                  {{"label", "tendency"}, {"min", -1}, {"max", 1}, {"interval", 0.5}}, tendency);
+    spec["y_zero_line"] = true;
+    spec["toggle_group"] = "models";
+    spec["tooltip"] = Json::array({{{"label", "frequency"}, {"from", "x"}, {"unit", "Hz"}},
+                                   {{"label", "order"}, {"from", "order"}},
+                                   {{"label", "tendency"}, {"from", "y"}}});
+    ctx.page.chart(spec);
+    Json a = linesSpec("|H|: m of wear per passage per m of excitation", axis("frequency [Hz]"),
+                       axis("|H| [-]", true), amplitude);
+    a["toggle_group"] = "models";
+    ctx.page.chart(a, "small");
+    ctx.figure("tendency_overlay", "Tendency per model, the dominant order labelled (gnuplot)");
+    ctx.figure("frf_overlay", "FRF per model (gnuplot)");
+    ctx.page.endSection();
+  }
+  if (f.find("/evolution")) {
+    ctx.page.beginSection("Evolution per model", "evolution");
+    std::vector<std::vector<Cell>> rows;
+    std::string links;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const std::string p = "/evolution/models/" + str(i);
+      rows.push_back({textCell(labels[i]), summaryCell(f, p + "/status"),
+                      summaryCell(f, p + "/iterations_done"), summaryCell(f, p + "/growing_orders"),
+                      summaryCell(f, p + "/largest_order_at_end"),
+                      summaryCell(f, p + "/fastest_growing_order")});
+      if (const Json* d = f.find(p + "/folder"); d && d->is_string())
+        links += "<li><a href=\"" + escapeHtml(d->get<std::string>()) + "/index.html\">" +
+                 escapeHtml(labels[i]) + "</a></li>";
+    }
+    ctx.page.table({"model", "status", "iterations", "orders that grew (left wheel)",
+                    "largest order at the end", "fastest-growing order"},
+                   rows);
+    const std::vector<double> orders = numbersAt(f, "/evolution/orders");
+    Json levels = Json::array();
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      levels.push_back(
+          series(labels[i], orders,
+                 numbersAt(f, "/evolution/models/" + str(i) + "/left_level_change_dB")));
+    Json spec = linesSpec("Change of the level per order over the run, left wheel (> 0: grew)",
+                          axis("order"), axis("level change [dB]"), levels);
+    spec["y_zero_line"] = true;
+    spec["toggle_group"] = "models";
+    ctx.page.chart(spec);
+    ctx.figure("evolution_levels", "Levels after the last iteration per model (gnuplot)");
+    if (!links.empty())
+      ctx.page.html("<p>Each model's evolution is a results folder of its own:</p><ul>" + links +
+                    "</ul>");
+    ctx.page.endSection();
+  }
+}
+
+void compareContactOverlay(const std::vector<ComparedRun>& runs, ReportPage& page) {
+  page.beginSection("Tendency per model, overlaid", "overlay");
+  Json all = Json::array();
+  for (const ComparedRun& r : runs) {
+    const std::vector<std::string> labels = compareContactLabels(*r.folder);
+    const std::vector<double> freq = numbersAt(*r.folder, "/frf/frequency_Hz");
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      all.push_back(series(r.label + ": " + labels[i], freq,
+                           numbersAt(*r.folder, "/frf/tendency/" + str(i))));
+  }
+  Json spec = linesSpec("Evolution tendency (each normalised to its own peak)",
+                        axis("frequency [Hz]"), axis("tendency"), all);
+  spec["y_zero_line"] = true;
+  page.chart(spec);
+  page.endSection();
+}
+
 const std::vector<TypeReport>& typeReports() {
   static const std::vector<TypeReport> types = {
       {"evolution", &evolutionSection, &evolutionKeyNumbers, &evolutionOverlay},
@@ -1083,7 +1298,9 @@ const std::vector<TypeReport>& typeReports() {
       {"profile_check", &profileCheckSection, &profileCheckKeyNumbers, &profileCheckOverlay},
       {"convergence", &convergenceSection, &convergenceKeyNumbers, &convergenceOverlay},
       {"linearity", &linearitySection, &linearityKeyNumbers, nullptr},
-      {"contact_phase", &contactPhaseSection, &contactPhaseKeyNumbers, &contactPhaseOverlay}};
+      {"contact_phase", &contactPhaseSection, &contactPhaseKeyNumbers, &contactPhaseOverlay},
+      {"compare_contact", &compareContactSection, &compareContactKeyNumbers,
+       &compareContactOverlay}};
   return types;
 }
 

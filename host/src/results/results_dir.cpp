@@ -183,6 +183,19 @@ ResultsDir::ResultsDir(fs::path root, Earlier earlier) : root_(std::move(root)) 
   }
 }
 
+ResultsDir::ResultsDir(const ResultsDir& parent, const std::string& subfolder)
+    : root_(parent.root_ / subfolder),
+      parent_(&parent),
+      prefix_(fs::path(subfolder).lexically_normal().generic_string()) {
+  if (!isSafeRelative(fs::path(prefix_)))
+    throw std::invalid_argument("a results subfolder must stay inside its parent: " + subfolder);
+  std::error_code ec;
+  fs::create_directories(root_ / "figures", ec);
+  if (ec)
+    throw RunError("cannot create the results subfolder " + root_.string() + ": " + ec.message());
+  removeStaleTemporaries();
+}
+
 ResultsDir::~ResultsDir() {
   // Closing the descriptor releases the lock; the lock file stays (removing it would
   // let a run that opened it just before lock a file no longer in the folder).
@@ -256,6 +269,10 @@ void ResultsDir::removeEarlierRun() {
 void ResultsDir::recordFile(const std::string& relative) const {
   const fs::path rel = fs::path(relative).lexically_normal();
   if (isTemporaryName(rel.filename().string()) || rel == kManifestName) return;
+  if (parent_) {
+    parent_->recordFile(prefix_ + "/" + rel.generic_string());
+    return;
+  }
   const std::lock_guard<std::mutex> guard(manifest_mutex_);
   if (!manifest_.insert(rel.generic_string()).second) return;
   // Before the file itself: a run killed between the two leaves a name without a file,

@@ -56,6 +56,12 @@ class ResultsDir {
   folder cannot be created or written, so that a run fails before any long work
   starts. **/
   explicit ResultsDir(std::filesystem::path root, Earlier earlier = Earlier::Refuse);
+  /** A results folder inside `parent` for a part of its run that is a results folder of
+  its own (the evolution of one model of compare_contact): created with its figures/,
+  covered by the parent's lock, its files listed in the parent's manifest (as
+  `subfolder/NAME`), so that --overwrite of the parent removes them too. The parent
+  must outlive it. **/
+  ResultsDir(const ResultsDir& parent, const std::string& subfolder);
   ~ResultsDir();
   ResultsDir(const ResultsDir&) = delete;
   ResultsDir& operator=(const ResultsDir&) = delete;
@@ -80,6 +86,8 @@ class ResultsDir {
   void removeEarlierRun();
   void removeStaleTemporaries() const;
   std::filesystem::path root_;
+  const ResultsDir* parent_ = nullptr;  ///< a subfolder's parent, which keeps the manifest
+  std::string prefix_;                  ///< the subfolder's path in the parent
   int lock_fd_ = -1;
   mutable std::mutex manifest_mutex_;
   mutable std::set<std::string> manifest_;

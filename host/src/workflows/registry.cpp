@@ -7,7 +7,7 @@ const std::vector<ExperimentType>& experimentTypes() {
       evolutionExperiment(),    simulateExperiment(),         growthRatioExperiment(),
       compareWearExperiment(),  excitationSampleExperiment(), profileCheckExperiment(),
       wearFrfExperiment(),      convergenceExperiment(),      linearityExperiment(),
-      contactPhaseExperiment(),
+      contactPhaseExperiment(), compareContactExperiment(),
   };
   return types;
 }

@@ -10,6 +10,7 @@ ExperimentType simulateExperiment();
 ExperimentType evolutionExperiment();
 ExperimentType excitationSampleExperiment();
 ExperimentType compareWearExperiment();
+ExperimentType compareContactExperiment();
 ExperimentType profileCheckExperiment();
 ExperimentType wearFrfExperiment();
 ExperimentType convergenceExperiment();
