@@ -31,6 +31,13 @@ TEST_P(AnalysesLong, RunsAndWritesItsSummaryAndFigures) {
   } else if (type == "linearity") {
     keys = {"relative_residual"};
     figures = {"linearity"};
+  } else if (type == "compare_contact") {
+    keys = {"labels", "models", "creep_contact", "frf", "evolution"};
+    figures = {"creep_curves", "solve_cost", "tendency_overlay", "frf_overlay",
+               "evolution_levels"};
+    EXPECT_EQ(s["status"], "done");
+    for (const Json& m : s["models"])
+      for (const char* k : {"creep", "frf", "evolution"}) EXPECT_TRUE(m.contains(k)) << k;
   } else if (type == "contact_phase") {
     keys = {"frequency_Hz", "oor", "rail"};
     if (s["mode"] == "at_speed")
@@ -56,7 +63,9 @@ INSTANTIATE_TEST_SUITE_P(ExperimentFiles, AnalysesLong,
                                            "convergence_rail_c_over_5p3", "convergence_fra_class5",
                                            "linearity_measured_oor_white_noise",
                                            "contact_phase_order5",
-                                           "contact_phase_order18_120kmh"));
+                                           "contact_phase_order18_120kmh",
+                                           "compare_contact_reference_70kmh",
+                                           "compare_contact_reference_70kmh_traction"));
 
 }  // namespace
 }  // namespace polywear

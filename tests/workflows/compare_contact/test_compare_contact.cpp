@@ -153,6 +153,37 @@ TEST_F(CompareContact, AModelComparedWithItselfGivesTheIdenticalFrfWithAnyJobs) 
             test::readFile(dir / "one" / "frf_per_model.csv"));
 }
 
+TEST_F(CompareContact, TheFrfOfAModelIsTheOneWearFrfGives) {
+  // compare_contact reads wear_frf's multi-order keys and runs the same probe: with the
+  // same model, settings and seed the two types must give the same numbers.
+  const test::CommandResult c =
+      run("one_model", with(kShortFrf, {R"(compare_contact.models=[{"plugin": "hertz_fastsim"}])",
+                                        "compare_contact.creep_curves.enabled=false",
+                                        "compare_contact.evolution.enabled=false",
+                                        "excitations=[]"}));
+  ASSERT_EQ(c.exit_status, 0) << c.err;
+  std::vector<std::string> args = {
+      "run",   (test::modelsDir() / "experiments" / "wear_frf_multi_order_70kmh.json").string(),
+      "--out", (dir / "wear_frf").string(),
+      "--quiet"};
+  for (const char* k : {"wear_frf.first_order=9", "wear_frf.last_order=13",
+                        "wear_frf.revolutions=1", "wear_frf.settling_s=0.3",
+                        "wear_frf.points_per_revolution=1024"}) {
+    args.push_back("--set");
+    args.push_back(k);
+  }
+  const test::CommandResult w = test::runPolywear(args);
+  ASSERT_EQ(w.exit_status, 0) << w.err;
+  const Json a = readJsonFile(dir / "one_model" / "summary.json");
+  const Json b = readJsonFile(dir / "wear_frf" / "summary.json");
+  EXPECT_EQ(a["frf"]["amplitude"][0], b["amplitude"]);
+  EXPECT_EQ(a["frf"]["phase_deg"][0], b["phase_deg"]);
+  EXPECT_EQ(a["frf"]["tendency"][0], b["tendency"]);
+  EXPECT_EQ(a["models"][0]["frf"]["boundary_frequencies_Hz"], b["boundary_frequencies_Hz"]);
+  EXPECT_EQ(a["models"][0]["frf"]["growing_orders"], b["speeds"][0]["growing_orders"]);
+  EXPECT_EQ(a["models"][0]["frf"]["dominant_order"], b["speeds"][0]["dominant_order"]);
+}
+
 TEST_F(CompareContact, BadInputExits2WithTheJsonPathAndWritesNothing) {
   struct Case {
     std::vector<std::string> sets;
