@@ -8,7 +8,7 @@ const std::vector<ExperimentType>& experimentTypes() {
       compareWearExperiment(),   excitationSampleExperiment(), profileCheckExperiment(),
       wearFrfExperiment(),       convergenceExperiment(),      linearityExperiment(),
       contactPhaseExperiment(),  wearMapExperiment(),          modesExperiment(),
-      trackTendencyExperiment(),
+      trackTendencyExperiment(), compareContactExperiment(),
   };
   return types;
 }

@@ -31,6 +31,13 @@ TEST_P(AnalysesLong, RunsAndWritesItsSummaryAndFigures) {
   } else if (type == "linearity") {
     keys = {"relative_residual"};
     figures = {"linearity"};
+  } else if (type == "compare_contact") {
+    keys = {"labels", "models", "creep_contact", "frf", "evolution"};
+    figures = {"creep_curves", "solve_cost", "tendency_overlay", "frf_overlay",
+               "evolution_levels"};
+    EXPECT_EQ(s["status"], "done");
+    for (const Json& m : s["models"])
+      for (const char* k : {"creep", "frf", "evolution"}) EXPECT_TRUE(m.contains(k)) << k;
   } else if (type == "contact_phase") {
     keys = {"frequency_Hz", "oor", "rail"};
     if (s["mode"] == "at_speed")
@@ -68,7 +75,9 @@ INSTANTIATE_TEST_SUITE_P(
                       "contact_phase_order5", "contact_phase_order18_120kmh",
                       "wear_map_reference_40_200kmh", "wear_map_traction_braking",
                       "modes_reference", "track_tendency_fra5_vertical_70kmh",
-                      "track_tendency_fra5_full_70kmh", "track_tendency_fra5_full_on_track_70kmh"));
+                      "track_tendency_fra5_full_70kmh", "track_tendency_fra5_full_on_track_70kmh",
+                      "compare_contact_reference_70kmh",
+                      "compare_contact_reference_70kmh_traction"));
 
 }  // namespace
 }  // namespace polywear
