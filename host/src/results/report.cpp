@@ -102,11 +102,8 @@ std::string seedsText(const Json& v, const std::string& path, int depth = 0) {
       if (k == "seed" && sub.is_number())
         out +=
             (out.empty() ? "" : ", ") + sub.dump() + (path.empty() ? "" : " (" + path + "/seed)");
-      else
-        out += [&] {
-          const std::string s = seedsText(sub, path + "/" + k, depth + 1);
-          return s.empty() ? std::string() : (out.empty() ? "" : ", ") + s;
-        }();
+      else if (const std::string s = seedsText(sub, path + "/" + k, depth + 1); !s.empty())
+        out += (out.empty() ? "" : ", ") + s;
     }
   }
   return out;
