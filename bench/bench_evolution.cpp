@@ -1,13 +1,15 @@
 // Wall time per iteration of the evolution loop: the built-in default (5 revolutions)
-// and one 1000-revolution iteration of the full FRA class 5 case, with --jobs 1 and 2.
+// and one 1000-revolution iteration of the full FRA class 5 case, with --jobs 1 and 2;
+// and the default by both methods (METHOD §3.1) in the same run, with their ratio.
 //
-//   bench_evolution [--skip-fra]
+//   bench_evolution [--skip-fra] [--methods-only]
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 
+#include "core/json_io.h"
 #include "core/paths.h"
 #include "workflows/experiment.h"
 
@@ -15,8 +17,10 @@ using namespace polywear;
 namespace fs = std::filesystem;
 
 namespace {
+/** Wall time of the whole run; `loop_s` (if not null) gets the summary's wall_time_s, the
+time of the iterations without the writing of results and figures. **/
 double runOnce(const PluginHost& host, const std::optional<fs::path>& file,
-               std::vector<std::string> overrides, int jobs) {
+               std::vector<std::string> overrides, int jobs, double* loop_s = nullptr) {
   const Experiment ex = loadExperiment(file, overrides, host);
   RunOptions opt;
   opt.jobs = jobs;
@@ -27,6 +31,7 @@ double runOnce(const PluginHost& host, const std::optional<fs::path>& file,
   const auto t0 = std::chrono::steady_clock::now();
   runExperiment(ex, host, opt, progress);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (loop_s) *loop_s = readJsonFile(*opt.out_dir / "summary.json")["wall_time_s"].get<double>();
   std::error_code ec;
   fs::remove_all(*opt.out_dir, ec);
   return wall;
@@ -34,9 +39,27 @@ double runOnce(const PluginHost& host, const std::optional<fs::path>& file,
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool skip_fra = argc > 1 && !std::strcmp(argv[1], "--skip-fra");
+  bool skip_fra = false, methods_only = false;
+  for (int a = 1; a < argc; ++a) {
+    skip_fra = skip_fra || !std::strcmp(argv[a], "--skip-fra");
+    methods_only = methods_only || !std::strcmp(argv[a], "--methods-only");
+  }
   try {
     PluginHost host(pluginSearchPath({}));
+    // Both methods on the default experiment, one after the other in this process.
+    for (int jobs : {1, 2}) {
+      double loop_t = 0, loop_f = 0;
+      const double t = runOnce(host, std::nullopt, {"evolution.method=time_domain"}, jobs, &loop_t);
+      const double f =
+          runOnce(host, std::nullopt, {"evolution.method=frequency_domain"}, jobs, &loop_f);
+      std::printf(
+          "default experiment, --jobs %d: time_domain %.2f s, frequency_domain %.2f s, ratio "
+          "%.1f (whole run, figures included); iterations alone %.2f s and %.3f s, ratio %.1f "
+          "(target: >= 20)\n",
+          jobs, t, f, t / f, loop_t, loop_f, loop_t / loop_f);
+      std::fflush(stdout);
+    }
+    if (methods_only) return 0;
     for (int jobs : {1, 2}) {
       const double w = runOnce(host, std::nullopt, {}, jobs);
       std::printf(

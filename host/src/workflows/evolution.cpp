@@ -6,25 +6,39 @@ the wear plug-in, map it onto the uniform angle grid of each wheel and average o
 revolutions, remove the mean, Fourier-filter to max_order, multiply by the amplification
 and subtract from that wheel's OOR. After every iteration the state is checkpointed and
 all results so far are rewritten (atomically), so an interrupted run loses at most the
-iteration in progress and `--resume` continues it bit for bit. **/
+iteration in progress and `--resume` continues it bit for bit.
+
+With `evolution.method = frequency_domain` (METHOD §3.1) the wear of each iteration is
+not simulated but taken as linear in the OOR, order by order: the wheelset's wear
+transfer matrix H_n (wheelset_transfer.h) from two multi-order probes of wear_frf, plus
+the wear the track causes on round wheels, simulated as in the time-domain loop with the
+same realisation of the track. H is derived again when an order's amplitude has moved
+too far from the amplitude it was derived at. **/
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 #include "analysis/angle_grid.h"
 #include "analysis/fourier.h"
+#include "core/json_io.h"
 #include "core/parallel.h"
 #include "core/text.h"
+#include "results/figure.h"
 #include "results/plots.h"
 #include "results/report.h"
 #include "workflows/registry.h"
 #include "workflows/simulation_case.h"
 #include "workflows/wear_evaluator.h"
+#include "workflows/wear_inputs.h"
+#include "workflows/wheelset_probe.h"
+#include "workflows/wheelset_transfer.h"
 
 namespace polywear {
 namespace fs = std::filesystem;
@@ -53,7 +67,20 @@ Json schema() {
           "segments": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 1,
                        "description": "independent segments per iteration (run in parallel with --jobs)"},
           "max_oor_peak_to_peak_um": {"type": "number", "exclusiveMinimum": 0, "maximum": 1e6, "default": 1000, "unit": "um",
-                                      "description": "the run stops (exit 3) once a wheel's OOR exceeds this peak to peak: far beyond it the linear picture of the loop (METHOD §3) no longer holds"}}})json")}});
+                                      "description": "the run stops (exit 3) once a wheel's OOR exceeds this peak to peak: far beyond it the linear picture of the loop (METHOD §3) no longer holds"},
+          "method": {"type": "string", "enum": ["time_domain", "frequency_domain", "compare_methods"], "default": "time_domain",
+                     "description": "time_domain: every iteration simulated with the OOR so far; frequency_domain: the wear per order from the wheelset's wear transfer H_n and the track-only wear (METHOD §3.1); compare_methods: both, in folders of their own, with the final levels per order compared"},
+          "frequency_domain": {"type": "object", "properties": {
+            "refresh_factor": {"type": "number", "exclusiveMinimum": 1, "maximum": 1e6, "default": 3,
+                               "description": "H_n is derived again once any order's OOR amplitude differs from the amplitude it was derived at by more than this factor"},
+            "min_probe_amplitude_um": {"type": "number", "exclusiveMinimum": 0, "maximum": 100, "default": 0.1, "unit": "um",
+                                       "description": "an order smaller than this is probed at this amplitude, and counts as this large for the refresh"},
+            "probe_revolutions": {"type": "integer", "minimum": 1, "maximum": 10000, "default": 1,
+                                  "description": "revolutions recorded per probe run of H_n (on a smooth track the wear of a settled wheelset repeats every revolution)"},
+            "probe_settling_revolutions": {"type": "number", "minimum": 0, "maximum": 1000, "default": 1,
+                                           "description": "revolutions run and discarded before each probe run"},
+            "track_wear": {"type": "string", "enum": ["each_iteration", "first_iteration"], "default": "each_iteration",
+                           "description": "each_iteration: the wear of the track on round wheels simulated for every iteration's realisation (as the time-domain loop draws them); first_iteration: that of iteration 1 stands for all (a track that is the same in every iteration)"}}}}})json")}});
 }
 
 void check(const Json& config, Diagnostics& diag) {
@@ -69,6 +96,27 @@ void check(const Json& config, Diagnostics& diag) {
     diag.add("/evolution/segments", "got " + std::to_string(seg) +
                                         ", must not exceed revolutions (" + std::to_string(revs) +
                                         ")");
+}
+
+/** Names of the entries of WheelsetTransfer in files: wear of the first wheel per OOR of
+the second. **/
+constexpr const char* kTransferEntryNames[4] = {"left_left", "left_right", "right_left",
+                                                "right_right"};
+
+Json complexJson(const std::vector<frf::Complex>& c) {
+  Json re = Json::array(), im = Json::array();
+  for (std::size_t n = 1; n < c.size(); ++n) {
+    re.push_back(c[n].real());
+    im.push_back(c[n].imag());
+  }
+  return {{"real", re}, {"imag", im}};
+}
+
+std::vector<frf::Complex> complexFromJson(const Json& j) {
+  std::vector<frf::Complex> c(j["real"].size() + 1, 0.0);
+  for (std::size_t n = 0; n < j["real"].size(); ++n)
+    c[n + 1] = {j["real"][n].get<double>(), j["imag"][n].get<double>()};
+  return c;
 }
 
 /** Peak-to-peak of a periodic grid, in µm. **/
@@ -92,6 +140,8 @@ struct IterationState {
   std::array<std::vector<double>, 2> wear_average;   ///< averaged instantaneous wear (m/passage)
   std::array<std::vector<double>, 2> wear_filtered;  ///< mean removed, truncated series
   double wall_s = 0.0;
+  /** frequency_domain: the transfer and track wear this iteration used (null otherwise). **/
+  Json frequency_domain;
 };
 
 Json toJson(const IterationState& s) {
@@ -102,6 +152,7 @@ Json toJson(const IterationState& s) {
     j["wear_average_m"][names[w]] = s.wear_average[w];
     j["wear_filtered_m"][names[w]] = s.wear_filtered[w];
   }
+  if (!s.frequency_domain.is_null()) j["frequency_domain"] = s.frequency_domain;
   return j;
 }
 
@@ -115,6 +166,7 @@ IterationState fromJson(const Json& j) {
     s.wear_average[w] = j["wear_average_m"][names[w]].get<std::vector<double>>();
     s.wear_filtered[w] = j["wear_filtered_m"][names[w]].get<std::vector<double>>();
   }
+  if (j.contains("frequency_domain")) s.frequency_domain = j["frequency_domain"];
   return s;
 }
 
@@ -190,6 +242,43 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
       .add("wear_depth_m", wear)
       .add("wear_fluctuation_m", wearf);
   ctx.results.writeCsv("wear_vs_angle.csv", wear_table);
+
+  // frequency_domain: every derived wear transfer, by the iteration it was derived for.
+  {
+    std::vector<double> t_it, t_ord, t_amp, t_re, t_im, t_abs, t_ph;
+    std::vector<std::string> t_entry;
+    for (const IterationState& s : history) {
+      if (s.frequency_domain.is_null() || !s.frequency_domain.value("transfer_derived", false))
+        continue;
+      const Json& fd = s.frequency_domain;
+      for (const char* entry : kTransferEntryNames) {
+        const Json& h = fd["transfer"][entry];
+        for (std::size_t n = 0; n < h["real"].size(); ++n) {
+          const frf::Complex z(h["real"][n].get<double>(), h["imag"][n].get<double>());
+          t_it.push_back(s.iteration);
+          t_ord.push_back(static_cast<double>(n + 1));
+          t_entry.push_back(entry);
+          t_amp.push_back(fd["probe_amplitude_m"][n].get<double>() * 1e6);
+          t_re.push_back(z.real());
+          t_im.push_back(z.imag());
+          t_abs.push_back(frf::amplitudeOf(z));
+          t_ph.push_back(frf::phaseDegOf(z));
+        }
+      }
+    }
+    if (!t_it.empty()) {
+      CsvTable t;
+      t.add("iteration", t_it)
+          .add("order", t_ord)
+          .addText("entry", t_entry)
+          .add("probe_amplitude_um", t_amp)
+          .add("transfer_real", t_re)
+          .add("transfer_imag", t_im)
+          .add("amplitude", t_abs)
+          .add("phase_deg", t_ph);
+      ctx.results.writeCsv("wear_transfer.csv", t);
+    }
+  }
 
   Json summary = {
       {"type", "evolution"},
@@ -319,6 +408,52 @@ struct Segment {
 
 namespace {
 
+using WheelGrids = std::array<std::vector<double>, 2>;
+
+/** What the frequency-domain loop carries from iteration to iteration. **/
+struct FrequencyDomainState {
+  bool have_transfer = false;
+  WheelsetTransfer transfer;
+  std::vector<double> probe_amplitude_m;  ///< [n − 1]: the amplitude H_n was derived at
+  bool have_track = false;
+  std::array<std::vector<frf::Complex>, 2> track_wear;  ///< [wheel][n], empty: no track
+  std::array<double, 2> track_mean_wear_m = {0.0, 0.0};
+
+  Json toJson(bool derived) const {
+    Json j = {{"transfer_derived", derived}, {"probe_amplitude_m", probe_amplitude_m}};
+    for (int e = 0; e < 4; ++e) {
+      std::vector<frf::Complex> h(transfer.h.size());
+      for (std::size_t n = 0; n < h.size(); ++n) h[n] = transfer.h[n][static_cast<std::size_t>(e)];
+      j["transfer"][kTransferEntryNames[e]] = complexJson(h);
+    }
+    if (have_track) {
+      j["track_wear_m"] = {{"left", complexJson(track_wear[0])},
+                           {"right", complexJson(track_wear[1])}};
+      j["track_mean_wear_m"] = {track_mean_wear_m[0], track_mean_wear_m[1]};
+    }
+    return j;
+  }
+  static FrequencyDomainState fromJson(const Json& j) {
+    FrequencyDomainState st;
+    st.have_transfer = true;
+    st.probe_amplitude_m = j["probe_amplitude_m"].get<std::vector<double>>();
+    st.transfer.h.assign(st.probe_amplitude_m.size() + 1, {0.0, 0.0, 0.0, 0.0});
+    for (int e = 0; e < 4; ++e) {
+      const std::vector<frf::Complex> h = complexFromJson(j["transfer"][kTransferEntryNames[e]]);
+      for (std::size_t n = 0; n < h.size(); ++n)
+        st.transfer.h[n][static_cast<std::size_t>(e)] = h[n];
+    }
+    if (j.contains("track_wear_m")) {
+      st.have_track = true;
+      st.track_wear = {complexFromJson(j["track_wear_m"]["left"]),
+                       complexFromJson(j["track_wear_m"]["right"])};
+      st.track_mean_wear_m = {j["track_mean_wear_m"][0].get<double>(),
+                              j["track_mean_wear_m"][1].get<double>()};
+    }
+    return st;
+  }
+};
+
 void run(RunContext& ctx) {
   const SimulationCase c = simulationCaseFrom(ctx.config);
   const Json& e = ctx.config["evolution"];
@@ -328,6 +463,8 @@ void run(RunContext& ctx) {
   const double k = e["amplification"], settle = e["settling_revolutions"];
   const bool lanczos = e["lanczos"];
   const int segments = e["segments"];
+  const std::string method = e["method"];
+  const bool frequency_domain = method == "frequency_domain";
   const double r0 = c.model.geometry->centredRollingRadius();
   const double C = 2 * kPi * r0;
   const double x0 = c.run.track_start_m;
@@ -364,9 +501,15 @@ void run(RunContext& ctx) {
   }
 
   const double revs_per_iteration = settle * segments + revolutions;
-  ctx.progress.start("evolution", iterations * revs_per_iteration);
-  auto done_before = [&](int i) { return (i - 1) * revs_per_iteration; };
-  Json status = {{"status", "running"}, {"contact_loss", nullptr}, {"circumference_m", C}};
+  Json status = {
+      {"status", "running"}, {"contact_loss", nullptr}, {"circumference_m", C}, {"method", method}};
+  if (frequency_domain) {
+    // The iterations at the start of which H was derived (the first one always).
+    status["refreshed_iterations"] = Json::array();
+    for (const IterationState& s : history)
+      if (!s.frequency_domain.is_null() && s.frequency_domain.value("transfer_derived", false))
+        status["refreshed_iterations"].push_back(s.iteration);
+  }
   writeResults(ctx, history, max_order, status, false);
 
   const double oor_limit_um = e["max_oor_peak_to_peak_um"];
@@ -401,9 +544,10 @@ void run(RunContext& ctx) {
   };
   checkOorLimit();
 
-  for (int i = first; i <= iterations; ++i) {
-    const auto wall0 = std::chrono::steady_clock::now();
-    const IterationState& prev = history.back();
+  // The averaged wear of both wheels over iteration i's realisation of the track, the
+  // wheels carrying `oor`; `report` gets the revolutions done so far.
+  auto simulateWear = [&](int i, const WheelGrids& oor,
+                          const std::function<void(double)>& report) -> WheelGrids {
     // This iteration's realisation of the track, for the whole distance it covers.
     const double distance = (revolutions + settle * segments + 2.0) * C;
     const double xa = x0 + (i - 1) * distance - 1.0, xb = xa + distance + 2.0;
@@ -431,7 +575,7 @@ void run(RunContext& ctx) {
                                                          ctx.plugins.createContact(c.contact));
       g.system->setTrackInputs(g.inputs);
       for (int w = 0; w < 2; ++w) {
-        g.system->setWheelOor(static_cast<std::uint32_t>(w), model::PeriodicGrid(prev.oor[w]));
+        g.system->setWheelOor(static_cast<std::uint32_t>(w), model::PeriodicGrid(oor[w]));
         g.wear[w] = std::make_unique<WearEvaluator>(ctx.plugins, ctx.config["wear"], c.contact);
       }
     }
@@ -478,17 +622,28 @@ void run(RunContext& ctx) {
       while (reporter.running) {
         double p = 0;
         for (const Segment& g : segs) p += g.progress.load();
-        ctx.progress.update(done_before(i) + p, "iteration " + std::to_string(i) + "/" +
-                                                    std::to_string(iterations) + ", revolution " +
-                                                    formatNumber(std::floor(p * 10) / 10) + "/" +
-                                                    formatNumber(revs_per_iteration));
+        report(p);
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
       }
     });
+    parallelFor(segs.size(), ctx.options.jobs, runSegment);
+    reporter.stop();
+
+    WheelGrids wear;
+    for (int w = 0; w < 2; ++w) {
+      analysis::AngleAccumulator total(M, 0.0, 0.0);
+      for (const Segment& g : segs) total.merge(*g.acc[w]);  // fixed order: independent of --jobs
+      wear[w] = total.average();
+    }
+    return wear;
+  };
+
+  // Runs the work of iteration i; a contact loss or a failed run ends the run (exit 3)
+  // with the iterations so far written.
+  auto guarded = [&](int i, const std::string& hint_first, const std::function<void()>& work) {
     try {
-      parallelFor(segs.size(), ctx.options.jobs, runSegment);
+      work();
     } catch (const model::ContactLossError& err) {
-      reporter.stop();
       status["status"] = "failed";
       status["contact_loss"] = {{"iteration", i},
                                 {"time_s", err.time_s},
@@ -497,49 +652,308 @@ void run(RunContext& ctx) {
       writeResults(ctx, history, max_order, status, true);
       // In the first iteration the OOR is the initial one: the excitation itself throws the
       // wheel off; later it is the OOR the amplification has grown.
-      const std::string hint =
-          i == 1 ? "; the excitation lifts the wheel off the rail before any wear was applied. "
-                   "Reduce the "
-                   "excitation, or let the wheel fly with simulation.allow_flight = true"
-                 : "; the OOR grew too large for the wheel to stay on the rail. Try a smaller "
-                   "evolution.amplification (now " +
-                       formatNumber(k) + ") with more iterations";
+      const std::string hint = i == 1 ? hint_first
+                                      : "; the OOR grew too large for the wheel to stay on the "
+                                        "rail. Try a smaller evolution.amplification (now " +
+                                            formatNumber(k) + ") with more iterations";
       throw RunError(std::string(err.what()) + " in iteration " + std::to_string(i) + hint +
                      ". Iterations 0.." + std::to_string(i - 1) + " are kept in " +
                      ctx.results.root().string());
     } catch (const RunError& err) {
-      reporter.stop();
       status["status"] = "failed";
       status["error"] = err.what();
       writeResults(ctx, history, max_order, status, true);
       throw;
     }
-    reporter.stop();
+  };
+  const std::string lift_hint =
+      "; the excitation lifts the wheel off the rail before any wear was applied. Reduce the "
+      "excitation, or let the wheel fly with simulation.allow_flight = true";
 
-    IterationState next;
-    next.iteration = i;
-    for (int w = 0; w < 2; ++w) {
-      analysis::AngleAccumulator total(M, 0.0, 0.0);
-      for (const Segment& g : segs) total.merge(*g.acc[w]);  // fixed order: independent of --jobs
-      next.wear_average[w] = total.average();
-      next.oor[w] = analysis::updateOor(prev.oor[w], next.wear_average[w], k, max_order, lanczos,
-                                        &next.wear_filtered[w]);
+  if (!frequency_domain) {
+    ctx.progress.start("evolution", iterations * revs_per_iteration);
+    auto done_before = [&](int i) { return (i - 1) * revs_per_iteration; };
+    for (int i = first; i <= iterations; ++i) {
+      const auto wall0 = std::chrono::steady_clock::now();
+      const IterationState& prev = history.back();
+      WheelGrids wear;
+      guarded(i, lift_hint, [&] {
+        wear = simulateWear(i, prev.oor, [&](double p) {
+          ctx.progress.update(done_before(i) + p, "iteration " + std::to_string(i) + "/" +
+                                                      std::to_string(iterations) + ", revolution " +
+                                                      formatNumber(std::floor(p * 10) / 10) + "/" +
+                                                      formatNumber(revs_per_iteration));
+        });
+      });
+      IterationState next;
+      next.iteration = i;
+      for (int w = 0; w < 2; ++w) {
+        next.wear_average[w] = wear[w];
+        next.oor[w] = analysis::updateOor(prev.oor[w], next.wear_average[w], k, max_order, lanczos,
+                                          &next.wear_filtered[w]);
+      }
+      next.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      ctx.results.writeJson(checkpointName(i), toJson(next));
+      history.push_back(std::move(next));
+      writeResults(ctx, history, max_order, status, false);
+      checkOorLimit();
     }
-    next.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    ctx.results.writeJson(checkpointName(i), toJson(next));
-    history.push_back(std::move(next));
-    writeResults(ctx, history, max_order, status, false);
-    checkOorLimit();
+  } else {
+    const Json& f = e["frequency_domain"];
+    const double refresh = f["refresh_factor"];
+    const double floor_m = f["min_probe_amplitude_um"].get<double>() * 1e-6;
+    const bool track_each = f["track_wear"] == "each_iteration";
+    const bool has_track = excitations.acts(kRailIrregularity | kSupportStiffness);
+    FrequencyDomainState st;
+    if (!history.back().frequency_domain.is_null())
+      st = FrequencyDomainState::fromJson(history.back().frequency_domain);
+
+    // The probes of wear_frf's multi-order mode.
+    WearProbeSettings ps;
+    ps.settling_s = f["probe_settling_revolutions"].get<double>() * C / c.speed_m_s();
+    ps.revolutions = f["probe_revolutions"];
+    ps.points = M;
+    const frf::Probe in_phase = makeWearProbe(c, ctx.plugins, ctx.config["wear"], "oor", ps),
+                     anti_phase =
+                         makeWearProbe(c, ctx.plugins, ctx.config["wear"], "oor_anti_phase", ps);
+
+    // Per order, the mean of the two wheels' amplitudes, not below the floor.
+    auto probeAmplitudes = [&](const WheelGrids& oor) {
+      const analysis::OrderSpectrum l = analysis::calcOrderSpectrum(oor[0], max_order),
+                                    r = analysis::calcOrderSpectrum(oor[1], max_order);
+      std::vector<double> a;
+      for (std::size_t n = 1; n <= static_cast<std::size_t>(max_order); ++n)
+        a.push_back(std::max(0.5 * (l.amplitude[n] + r.amplitude[n]), floor_m));
+      return a;
+    };
+    auto leftRange = [&](const std::vector<double>& a) {
+      if (!st.have_transfer) return true;
+      for (std::size_t n = 0; n < a.size(); ++n)
+        if (a[n] > refresh * st.probe_amplitude_m[n] || st.probe_amplitude_m[n] > refresh * a[n])
+          return true;
+      return false;
+    };
+
+    ctx.progress.start("evolution (frequency domain)", iterations);
+    for (int i = first; i <= iterations; ++i) {
+      const auto wall0 = std::chrono::steady_clock::now();
+      const IterationState& prev = history.back();
+      const std::string it_label =
+          "iteration " + std::to_string(i) + "/" + std::to_string(iterations);
+      const std::vector<double> amplitudes = probeAmplitudes(prev.oor);
+      const bool derive = leftRange(amplitudes);
+      if (derive) {
+        ctx.progress.update(i - 1, it_label + ": wear transfer, 2 probe runs");
+        frf::MultiOrderSettings ms;
+        ms.speed_m_s = c.speed_m_s();
+        ms.first_order = 1;
+        ms.last_order = max_order;
+        ms.amplitudes_m = amplitudes;
+        ms.seed = c.seed;
+        ms.circumference_m = C;
+        std::array<std::vector<frf::FrfPoint>, 2> points;
+        guarded(i, "; a probe run of the wear transfer lifts the wheel off the rail", [&] {
+          parallelFor(2, ctx.options.jobs, [&](std::size_t r) {
+            points[r] = frf::calcMultiOrderFrf(ms, r == 0 ? in_phase : anti_phase);
+          });
+        });
+        st.transfer = wheelsetTransferFrom(points[0], points[1]);
+        st.probe_amplitude_m = amplitudes;
+        st.have_transfer = true;
+        status["refreshed_iterations"].push_back(i);
+      }
+      if (has_track && (track_each || !st.have_track)) {
+        const WheelGrids round = {std::vector<double>(M, 0.0), std::vector<double>(M, 0.0)};
+        WheelGrids wear;
+        guarded(i, lift_hint, [&] {
+          wear = simulateWear(i, round, [&](double p) {
+            ctx.progress.update(i - 1 + p / revs_per_iteration,
+                                it_label + ": track-only wear, revolution " +
+                                    formatNumber(std::floor(p * 10) / 10) + "/" +
+                                    formatNumber(revs_per_iteration));
+          });
+        });
+        for (int w = 0; w < 2; ++w) {
+          st.track_wear[w] = analysis::calcOrderCoefficients(wear[w], max_order);
+          st.track_mean_wear_m[w] = 0.5 * st.track_wear[w][0].real();
+          st.track_wear[w][0] = 0.0;
+        }
+        st.have_track = true;
+      }
+      IterationState next;
+      next.iteration = i;
+      WheelGrids wear;
+      next.oor = updateOorFrequencyDomain(prev.oor, st.transfer, st.track_wear, k, lanczos, &wear,
+                                          &next.wear_filtered);
+      for (int w = 0; w < 2; ++w) {
+        next.wear_average[w] = wear[w];
+        for (double& x : next.wear_average[w]) x += st.track_mean_wear_m[w];
+      }
+      next.frequency_domain = st.toJson(derive);
+      next.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      ctx.results.writeJson(checkpointName(i), toJson(next));
+      history.push_back(std::move(next));
+      ctx.progress.update(i, it_label + " done");
+      writeResults(ctx, history, max_order, status, false);
+      checkOorLimit();
+    }
   }
   status["status"] = "done";
   ctx.progress.finish();
   writeResults(ctx, history, max_order, status, true);
 }
 
+/** The levels of both wheels after the last iteration, [wheel][n − 1], from a summary. **/
+std::array<std::vector<double>, 2> finalLevels(const Json& summary) {
+  std::array<std::vector<double>, 2> l;
+  const char* wheels[2] = {"left", "right"};
+  for (int w = 0; w < 2; ++w)
+    for (const Json& v : summary[wheels[w]]["level_dB"].back())  // null: a zero amplitude
+      l[w].push_back(v.is_number() ? v.get<double>() : -std::numeric_limits<double>::infinity());
+  return l;
+}
+
+/** Orders whose time-domain level is at or below this are left out of the comparison:
+there the level is that of numerical noise, not of a polygon. **/
+constexpr double kCompareFloor_dB = -20.0;
+
+/** `compare_methods`: the same evolution by both methods, each a results folder of its
+own (time_domain/, frequency_domain/), and the levels per order after the last iteration
+side by side with their difference. **/
+void runCompareMethods(RunContext& ctx) {
+  const int max_order = ctx.config["evolution"]["max_order"];
+  const char* methods[2] = {"time_domain", "frequency_domain"};
+  Json sub_summary[2];
+  double wall[2] = {0.0, 0.0};
+  for (int m = 0; m < 2; ++m) {
+    Json config = ctx.config;
+    config["evolution"]["method"] = methods[m];
+    config["title"] = ctx.config.value("title", std::string("evolution")) + " (" + methods[m] + ")";
+    const ResultsDir sub(ctx.results, methods[m]);
+    sub.writeJson("resolved.json", config);
+    RunContext c{config, ctx.plugins, sub, ctx.options, ctx.progress};
+    RunStatus status{"running", "", "", -1};
+    writeRunStatus(sub, status);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      run(c);
+      status.status = "done";
+    } catch (const RunError& err) {
+      status.status = "failed";
+      status.error = err.what();
+    }
+    wall[m] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    status.wall_time_s = wall[m];
+    writeRunStatus(sub, status);
+    writeReportOrWarn(sub);
+    if (status.status != "done")
+      throw RunError(std::string("the ") + methods[m] + " run failed: " + status.error +
+                     " (its results are in " + sub.root().string() + ")");
+    sub_summary[m] = readJsonFile(sub.path("summary.json"));
+  }
+
+  const auto td = finalLevels(sub_summary[0]), fd = finalLevels(sub_summary[1]);
+  const char* wheels[2] = {"left", "right"};
+  std::vector<double> c_order, c_td, c_fd, c_diff, c_compared;
+  std::vector<std::string> c_wheel;
+  double max_diff = 0.0;
+  Json worst = nullptr;
+  Json per_wheel;
+  for (int w = 0; w < 2; ++w) {
+    Json diff = Json::array();
+    for (int n = 1; n <= max_order; ++n) {
+      const std::size_t i = static_cast<std::size_t>(n - 1);
+      const double d = fd[w][i] - td[w][i];
+      const bool compared = td[w][i] > kCompareFloor_dB;
+      c_wheel.push_back(wheels[w]);
+      c_order.push_back(n);
+      c_td.push_back(td[w][i]);
+      c_fd.push_back(fd[w][i]);
+      c_diff.push_back(d);
+      c_compared.push_back(compared ? 1.0 : 0.0);
+      diff.push_back(d);
+      if (compared && std::abs(d) > max_diff) {
+        max_diff = std::abs(d);
+        worst = {{"wheel", wheels[w]}, {"order", n}, {"difference_dB", d}};
+      }
+    }
+    per_wheel[wheels[w]] = {{"level_time_domain_dB", td[w]},
+                            {"level_frequency_domain_dB", fd[w]},
+                            {"difference_dB", diff}};
+  }
+  CsvTable t;
+  t.addText("wheel", c_wheel)
+      .add("order", c_order)
+      .add("level_time_domain_dB", c_td)
+      .add("level_frequency_domain_dB", c_fd)
+      .add("difference_dB", c_diff)
+      .add("compared", c_compared);
+  ctx.results.writeCsv("methods_comparison.csv", t);
+
+  std::vector<double> orders;
+  for (int n = 1; n <= max_order; ++n) orders.push_back(n);
+  Json summary = {{"type", "evolution"},
+                  {"method", "compare_methods"},
+                  {"status", "done"},
+                  {"orders", orders},
+                  {"iterations_done", sub_summary[0]["iterations_done"]},
+                  {"compared_above_dB", kCompareFloor_dB},
+                  {"max_abs_difference_dB", max_diff},
+                  {"worst", worst},
+                  {"left", per_wheel["left"]},
+                  {"right", per_wheel["right"]},
+                  {"refreshed_iterations", sub_summary[1]["refreshed_iterations"]},
+                  {"wall_time_time_domain_s", wall[0]},
+                  {"wall_time_frequency_domain_s", wall[1]},
+                  {"speed_ratio", wall[1] > 0.0 ? Json(wall[0] / wall[1]) : Json(nullptr)},
+                  {"wall_time_s", wall[0] + wall[1]}};
+  ctx.results.writeJson("summary.json", summary);
+
+  // Levels of both methods per wheel (top) and their difference (bottom).
+  Figure fig("methods_levels", 1200, 800);
+  std::string script =
+      "set multiplot layout 2,2\nset grid\nset xlabel \"order\"\nset xrange [0.5:" +
+      std::to_string(max_order) + ".5]\nset key top right\n";
+  std::string files[2];
+  for (int w = 0; w < 2; ++w) {
+    CsvTable d;
+    std::vector<double> dw(c_diff.begin() + w * max_order, c_diff.begin() + (w + 1) * max_order);
+    d.add("order", orders)
+        .add("level_time_domain_dB", td[w])
+        .add("level_frequency_domain_dB", fd[w])
+        .add("difference_dB", dw);
+    files[w] = fig.addData(wheels[w], d);
+  }
+  const std::string it = sub_summary[0]["iterations_done"].dump();
+  for (int w = 0; w < 2; ++w)
+    script += std::string("set title \"") + wheels[w] + " wheel, after iteration " + it +
+              "\"\nset ylabel \"roughness level [dB re 1 µm]\"\nplot " + gnuplotQuote(files[w]) +
+              " using 1:2 with linespoints pt 7 ps 0.6 title \"time domain\", " +
+              gnuplotQuote(files[w]) +
+              " using 1:3 with linespoints pt 6 ps 0.9 title \"frequency domain\"\n";
+  for (int w = 0; w < 2; ++w)
+    script += std::string("set title \"") + wheels[w] +
+              " wheel: frequency − time domain (±1 dB dashed)\"\nset ylabel \"difference "
+              "[dB]\"\nset arrow 1 from graph 0, first 1 to graph 1, first 1 nohead dt 2\nset "
+              "arrow 2 from graph 0, first -1 to graph 1, first -1 nohead dt 2\nplot " +
+              gnuplotQuote(files[w]) + " using 1:4 with impulses lw 3 notitle\nunset arrow\n";
+  script += "unset multiplot\n";
+  fig.setScript(script);
+  fig.render(ctx.results);
+}
+
+void runEvolution(RunContext& ctx) {
+  if (ctx.config["evolution"]["method"] == "compare_methods")
+    runCompareMethods(ctx);
+  else
+    run(ctx);
+}
+
 }  // namespace
 
 ExperimentType evolutionExperiment() {
-  return {"evolution", "the iterative OOR evolution loop (the main job)", &schema, &check, &run};
+  return {"evolution", "the iterative OOR evolution loop (the main job)", &schema, &check,
+          &runEvolution};
 }
 
 }  // namespace polywear

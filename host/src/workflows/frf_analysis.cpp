@@ -63,7 +63,9 @@ std::vector<FrfPoint> calcMultiOrderFrf(const MultiOrderSettings& s, const Probe
     for (int n = s.first_order; n <= s.last_order; ++n) {
       const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
       e.orders.push_back(n);
-      e.amplitudes_m.push_back(s.amplitude_m);
+      e.amplitudes_m.push_back(
+          s.amplitudes_m.empty() ? s.amplitude_m
+                                 : s.amplitudes_m.at(static_cast<std::size_t>(n - s.first_order)));
       e.phases_rad.push_back(2.0 * kPi * u);
     }
     requests.push_back(e);

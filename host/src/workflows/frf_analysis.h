@@ -74,6 +74,9 @@ struct MultiOrderSettings {
   double speed_m_s = 0.0;
   int first_order = 1, last_order = 60;
   double amplitude_m = 0.2e-6;
+  /** If not empty: the amplitude of each order first..last, in place of amplitude_m (a
+  transfer measured about amplitudes that differ from order to order). **/
+  std::vector<double> amplitudes_m;
   int realisations = 1;
   std::uint64_t seed = 1;
   double circumference_m = 0.0;

@@ -1,2 +1,5 @@
 polywear_test(test_evolution LABELS cli SOURCES test_evolution.cpp TIMEOUT 900)
 polywear_test(test_experiment_files LABELS long SOURCES test_experiment_files.cpp TIMEOUT 14400)
+polywear_test(test_evolution_fd_unit LABELS unit verification SOURCES test_evolution_fd_unit.cpp)
+polywear_test(test_evolution_fd_cli LABELS cli SOURCES test_evolution_fd_cli.cpp TIMEOUT 600)
+polywear_test(test_evolution_methods LABELS validation heavy SOURCES test_evolution_methods.cpp TIMEOUT 900)

@@ -1,0 +1,85 @@
+#include "workflows/wheelset_transfer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/fourier.h"
+
+namespace polywear {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+WheelsetTransfer wheelsetTransferFrom(const std::vector<frf::FrfPoint>& in_phase,
+                                      const std::vector<frf::FrfPoint>& anti_phase) {
+  if (in_phase.size() != anti_phase.size())
+    throw std::invalid_argument("in-phase and anti-phase probes cover different orders");
+  WheelsetTransfer t;
+  t.h.assign(in_phase.size() + 1, {0.0, 0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < in_phase.size(); ++i) {
+    const frf::FrfPoint &p = in_phase[i], &q = anti_phase[i];
+    if (p.order != static_cast<int>(i) + 1 || q.order != p.order || p.transfer.size() < 2 ||
+        q.transfer.size() < 2)
+      throw std::invalid_argument("the probes must give both wear parts of orders 1..max_order");
+    // In phase: [0] = (W_L + W_R)/2X, [1] = (W_L − W_R)/2X; anti-phase the other way round.
+    const frf::Complex left_in = p.transfer[0] + p.transfer[1],
+                       right_in = p.transfer[0] - p.transfer[1],
+                       left_anti = q.transfer[1] + q.transfer[0],
+                       right_anti = q.transfer[1] - q.transfer[0];
+    auto& h = t.h[i + 1];
+    h[WheelsetTransfer::LeftLeft] = 0.5 * (left_in + left_anti);
+    h[WheelsetTransfer::LeftRight] = 0.5 * (left_in - left_anti);
+    h[WheelsetTransfer::RightLeft] = 0.5 * (right_in + right_anti);
+    h[WheelsetTransfer::RightRight] = 0.5 * (right_in - right_anti);
+  }
+  return t;
+}
+
+std::vector<double> synthesiseOrders(const std::vector<frf::Complex>& c, std::size_t M) {
+  std::vector<double> x(M, 0.0);
+  for (std::size_t n = 1; n < c.size(); ++n) {
+    if (c[n] == frf::Complex(0.0, 0.0)) continue;
+    for (std::size_t j = 0; j < M; ++j) {
+      // Exact angle index n·j mod M, as in calcOrderCoefficients.
+      const double th = 2.0 * kPi * static_cast<double>((n * j) % M) / static_cast<double>(M);
+      x[j] += c[n].real() * std::cos(th) - c[n].imag() * std::sin(th);
+    }
+  }
+  return x;
+}
+
+std::array<std::vector<frf::Complex>, 2> calcModelWear(
+    const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
+    const std::array<std::vector<frf::Complex>, 2>& track_wear) {
+  const int N = transfer.maxOrder();
+  const auto xl = analysis::calcOrderCoefficients(oor[0], N),
+             xr = analysis::calcOrderCoefficients(oor[1], N);
+  std::array<std::vector<frf::Complex>, 2> w;
+  for (int s = 0; s < 2; ++s) w[s].assign(static_cast<std::size_t>(N) + 1, 0.0);
+  for (std::size_t n = 1; n <= static_cast<std::size_t>(N); ++n) {
+    const auto& h = transfer.h[n];
+    w[0][n] = h[WheelsetTransfer::LeftLeft] * xl[n] + h[WheelsetTransfer::LeftRight] * xr[n];
+    w[1][n] = h[WheelsetTransfer::RightLeft] * xl[n] + h[WheelsetTransfer::RightRight] * xr[n];
+    for (int s = 0; s < 2; ++s)
+      if (n < track_wear[s].size()) w[s][n] += track_wear[s][n];
+  }
+  return w;
+}
+
+std::array<std::vector<double>, 2> updateOorFrequencyDomain(
+    const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
+    const std::array<std::vector<frf::Complex>, 2>& track_wear, double k, bool lanczos,
+    std::array<std::vector<double>, 2>* wear, std::array<std::vector<double>, 2>* filtered_wear) {
+  const auto w = calcModelWear(oor, transfer, track_wear);
+  std::array<std::vector<double>, 2> next;
+  for (int s = 0; s < 2; ++s) {
+    const std::vector<double> grid = synthesiseOrders(w[s], oor[s].size());
+    next[s] = analysis::updateOor(oor[s], grid, k, transfer.maxOrder(), lanczos,
+                                  filtered_wear ? &(*filtered_wear)[s] : nullptr);
+    if (wear) (*wear)[s] = grid;
+  }
+  return next;
+}
+
+}  // namespace polywear

@@ -1,0 +1,58 @@
+/** @file
+The frequency-domain form of the evolution loop (METHOD §3.1): per order n the wear of
+the two wheels is linear in their OOR,
+
+    W_L,n = H_LL,n X_L,n + H_LR,n X_R,n + E_L,n
+    W_R,n = H_RL,n X_L,n + H_RR,n X_R,n + E_R,n
+
+(c_n coefficients of analysis/fourier.h; E the wear the track causes on round wheels),
+and one iteration is X_n ← X_n − k W_n with the truncation of the time-domain loop. The
+2×2 matrix of each order comes from two multi-order probes of wear_frf: the OOR the same
+on both wheels (kind `oor`) and in anti-phase (kind `oor_anti_phase`). **/
+#pragma once
+
+#include <array>
+#include <complex>
+#include <vector>
+
+#include "workflows/frf_analysis.h"
+
+namespace polywear {
+
+/** The wear transfer of orders 0..max_order (index 0 unused). **/
+struct WheelsetTransfer {
+  enum Entry { LeftLeft = 0, LeftRight = 1, RightLeft = 2, RightRight = 3 };
+  /** [n][Entry]: wear of the first wheel per OOR of the second, dimensionless. **/
+  std::vector<std::array<frf::Complex, 4>> h;
+  int maxOrder() const { return static_cast<int>(h.size()) - 1; }
+};
+
+/** The matrix of every order from the in-phase and anti-phase points of
+frf::calcMultiOrderFrf with the probes of makeWearProbe: each point's transfer[0] is the
+part the kind writes into, transfer[1] the other part (wear_inputs.h). With the OOR X on
+the left and ±X on the right the left wheel wears (H_LL ± H_LR) X and the right one
+(H_RL ± H_RR) X, so half the sum and half the difference of the two runs separate the
+entries. The points must cover orders 1..max_order in increasing order. **/
+WheelsetTransfer wheelsetTransferFrom(const std::vector<frf::FrfPoint>& in_phase,
+                                      const std::vector<frf::FrfPoint>& anti_phase);
+
+/** Grid of M uniform angles of the series Σ_n Re(c_n e^{inθ}) for n = 1..c.size()−1. **/
+std::vector<double> synthesiseOrders(const std::vector<frf::Complex>& c, std::size_t M);
+
+/** The wear of orders 1..max_order that the model gives for the OOR grids `oor`:
+H_n X_n + E_n per wheel (E: `track_wear`, [wheel][n], may be empty for none). **/
+std::array<std::vector<frf::Complex>, 2> calcModelWear(
+    const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
+    const std::array<std::vector<frf::Complex>, 2>& track_wear);
+
+/** One frequency-domain update of both wheels: the model wear synthesised on the grid
+and handed to analysis::updateOor, so that amplification, truncation and Lanczos factors
+are those of the time-domain loop. `wear` (if not null) receives the synthesised wear,
+`filtered_wear` the truncated one that was removed. **/
+std::array<std::vector<double>, 2> updateOorFrequencyDomain(
+    const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
+    const std::array<std::vector<frf::Complex>, 2>& track_wear, double amplification, bool lanczos,
+    std::array<std::vector<double>, 2>* wear = nullptr,
+    std::array<std::vector<double>, 2>* filtered_wear = nullptr);
+
+}  // namespace polywear

@@ -1,0 +1,156 @@
+// The arithmetic of the frequency-domain evolution loop (wheelset_transfer.h), without a
+// simulation. Verification: every expected value is a closed form — the per-order
+// recursion X_{m+1} = (1 − kH) X_m solved as a power, and the in-/anti-phase separation
+// of a 2×2 transfer that a synthetic linear wheelset is built from.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/fourier.h"
+#include "workflows/wheelset_transfer.h"
+
+namespace polywear {
+namespace {
+
+using frf::Complex;
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kM = 256;
+constexpr int kN = 8;
+
+std::vector<double> harmonic(int n, double amplitude, double phase) {
+  std::vector<double> x(kM);
+  for (std::size_t j = 0; j < kM; ++j)
+    x[j] = amplitude * std::sin(n * 2.0 * kPi * static_cast<double>(j) / kM + phase);
+  return x;
+}
+
+std::vector<double> plus(std::vector<double> a, const std::vector<double>& b) {
+  for (std::size_t j = 0; j < a.size(); ++j) a[j] += b[j];
+  return a;
+}
+
+WheelsetTransfer uniformTransfer(Complex ll, Complex lr, Complex rl, Complex rr) {
+  WheelsetTransfer t;
+  t.h.assign(kN + 1, {ll, lr, rl, rr});
+  return t;
+}
+
+TEST(FrequencyDomainEvolution, EachOrderScalesByOneMinusKHPerIteration) {
+  // Orders 3 and 5 inside the kept range, order 20 above it and a mean: those two stay.
+  const std::array<std::vector<double>, 2> x0 = {
+      plus(plus(harmonic(3, 2e-6, 0.4), harmonic(5, 1e-6, -1.0)), harmonic(20, 0.5e-6, 0.0)),
+      plus(harmonic(3, 1.5e-6, 2.0), std::vector<double>(kM, 3e-6))};
+  const Complex h(0.3e-6, -0.5e-6);
+  const double k = 1e6;
+  const WheelsetTransfer t = uniformTransfer(h, 0.0, 0.0, h);
+  std::array<std::vector<double>, 2> x = x0;
+  const int m = 10;
+  for (int i = 0; i < m; ++i) x = updateOorFrequencyDomain(x, t, {}, k, false);
+  const Complex factor = std::pow(Complex(1.0) - k * h, m);
+  for (int w = 0; w < 2; ++w) {
+    const auto c0 = analysis::calcOrderCoefficients(x0[w], 20),
+               c = analysis::calcOrderCoefficients(x[w], 20);
+    for (int n = 1; n <= kN; ++n)
+      EXPECT_NEAR(std::abs(c[n] - factor * c0[n]), 0.0, 1e-12 * (1e-6 + std::abs(c0[n])))
+          << "wheel " << w << " order " << n;
+    EXPECT_NEAR(std::abs(c[20] - c0[20]), 0.0, 1e-18);  // above max_order: not worn
+    EXPECT_NEAR(c[0].real(), c0[0].real(), 1e-18);      // the mean is not worn either
+  }
+}
+
+TEST(FrequencyDomainEvolution, CrossTermsGiveThePowersOfTheInAndAntiPhaseEigenvalues) {
+  // A symmetric wheelset: H = [[a, b], [b, a]] has the eigenvectors (1, 1) and (1, −1)
+  // with the eigenvalues a + b and a − b.
+  const Complex a(0.2e-6, 0.1e-6), b(-0.05e-6, 0.3e-6);
+  const double k = 1e6;
+  const WheelsetTransfer t = uniformTransfer(a, b, b, a);
+  const std::vector<double> s = harmonic(4, 1e-6, 0.3), d = harmonic(4, 0.5e-6, 1.1);
+  std::vector<double> minus_d = d;
+  for (double& v : minus_d) v = -v;
+  std::array<std::vector<double>, 2> x = {plus(s, d), plus(s, minus_d)};
+  const auto cs = analysis::calcOrderCoefficients(s, kN)[4],
+             cd = analysis::calcOrderCoefficients(d, kN)[4];
+  const int m = 7;
+  for (int i = 0; i < m; ++i) x = updateOorFrequencyDomain(x, t, {}, k, false);
+  const Complex gs = std::pow(Complex(1.0) - k * (a + b), m),
+                gd = std::pow(Complex(1.0) - k * (a - b), m);
+  const Complex left = analysis::calcOrderCoefficients(x[0], kN)[4],
+                right = analysis::calcOrderCoefficients(x[1], kN)[4];
+  EXPECT_NEAR(std::abs(left - (gs * cs + gd * cd)), 0.0, 1e-18);
+  EXPECT_NEAR(std::abs(right - (gs * cs - gd * cd)), 0.0, 1e-18);
+}
+
+TEST(FrequencyDomainEvolution, TrackWearAloneIsRemovedKTimesPerIteration) {
+  const std::array<std::vector<double>, 2> x0 = {std::vector<double>(kM, 0.0),
+                                                 std::vector<double>(kM, 0.0)};
+  std::array<std::vector<Complex>, 2> e = {std::vector<Complex>(kN + 1, 0.0),
+                                           std::vector<Complex>(kN + 1, 0.0)};
+  e[0][6] = Complex(1e-12, -2e-12);
+  e[1][2] = Complex(-3e-12, 0.0);
+  const double k = 1e6;
+  std::array<std::vector<double>, 2> x = x0;
+  for (int i = 0; i < 5; ++i)
+    x = updateOorFrequencyDomain(x, uniformTransfer(0.0, 0.0, 0.0, 0.0), e, k, false);
+  EXPECT_NEAR(std::abs(analysis::calcOrderCoefficients(x[0], kN)[6] + 5.0 * k * e[0][6]), 0.0,
+              1e-18);
+  EXPECT_NEAR(std::abs(analysis::calcOrderCoefficients(x[1], kN)[2] + 5.0 * k * e[1][2]), 0.0,
+              1e-18);
+}
+
+/** A linear wheelset of known transfer H(n), probed as makeWearProbe does it. **/
+frf::Probe syntheticProbe(const std::function<std::array<Complex, 4>(int)>& H, bool anti_phase) {
+  return [H, anti_phase](const frf::HarmonicExcitation& e) {
+    std::vector<Complex> xl(kN + 1, 0.0), xr(kN + 1, 0.0);
+    for (std::size_t i = 0; i < e.orders.size(); ++i) {
+      // A sin(nθ + φ) has c_n = A e^{i(φ − π/2)} (fourier.h).
+      const Complex c = std::polar(e.amplitudes_m[i], e.phases_rad[i] - kPi / 2.0);
+      xl[e.orders[i]] = c;
+      xr[e.orders[i]] = anti_phase ? -c : c;
+    }
+    std::vector<Complex> wl(kN + 1, 0.0), wr(kN + 1, 0.0);
+    for (int n = 1; n <= kN; ++n) {
+      const auto h = H(n);
+      wl[n] = h[0] * xl[n] + h[1] * xr[n];
+      wr[n] = h[2] * xl[n] + h[3] * xr[n];
+    }
+    const std::vector<double> gl = synthesiseOrders(wl, kM), gr = synthesiseOrders(wr, kM),
+                              ol = synthesiseOrders(xl, kM), orr = synthesiseOrders(xr, kM);
+    std::vector<double> mean(kM), half_diff(kM), exc(kM);
+    for (std::size_t j = 0; j < kM; ++j) {
+      mean[j] = 0.5 * (gl[j] + gr[j]);
+      half_diff[j] = 0.5 * (gl[j] - gr[j]);
+      exc[j] = 0.5 * (ol[j] + (anti_phase ? -orr[j] : orr[j]));
+    }
+    frf::ProbeGrids g;
+    g.excitation = exc;
+    g.responses = anti_phase ? std::vector<std::vector<double>>{half_diff, mean}
+                             : std::vector<std::vector<double>>{mean, half_diff};
+    return g;
+  };
+}
+
+TEST(FrequencyDomainEvolution, InAndAntiPhaseProbesSeparateAllFourEntries) {
+  // An asymmetric wheelset (H_LR ≠ H_RL, H_LL ≠ H_RR), different at every order.
+  auto H = [](int n) -> std::array<Complex, 4> {
+    return {Complex(1e-7 * n, -2e-8), Complex(-3e-8, 1e-8 * n), Complex(5e-9 * n, 4e-8),
+            Complex(2e-8, -1e-7 / n)};
+  };
+  frf::MultiOrderSettings ms;
+  ms.speed_m_s = 20.0;
+  ms.first_order = 1;
+  ms.last_order = kN;
+  for (int n = 1; n <= kN; ++n) ms.amplitudes_m.push_back(1e-7 * n);  // per-order amplitudes
+  ms.seed = 7;
+  ms.circumference_m = 3.0;
+  const WheelsetTransfer t =
+      wheelsetTransferFrom(frf::calcMultiOrderFrf(ms, syntheticProbe(H, false)),
+                           frf::calcMultiOrderFrf(ms, syntheticProbe(H, true)));
+  ASSERT_EQ(t.maxOrder(), kN);
+  for (int n = 1; n <= kN; ++n)
+    for (int e = 0; e < 4; ++e)
+      EXPECT_NEAR(std::abs(t.h[n][e] - H(n)[e]), 0.0, 1e-12 * std::abs(H(n)[e]))
+          << "order " << n << " entry " << e;
+}
+
+}  // namespace
+}  // namespace polywear
