@@ -913,7 +913,7 @@ void runCompareMethods(RunContext& ctx) {
   Figure fig("methods_levels", 1200, 800);
   std::string script =
       "set multiplot layout 2,2\nset grid\nset xlabel \"order\"\nset xrange [0.5:" +
-      std::to_string(max_order) + ".5]\nset key top right\n";
+      std::to_string(max_order) + ".5]\nset key bottom left\nset offsets 0, 0, 3, 3\n";
   std::string files[2];
   for (int w = 0; w < 2; ++w) {
     CsvTable d;
@@ -931,12 +931,14 @@ void runCompareMethods(RunContext& ctx) {
               " using 1:2 with linespoints pt 7 ps 0.6 title \"time domain\", " +
               gnuplotQuote(files[w]) +
               " using 1:3 with linespoints pt 6 ps 0.9 title \"frequency domain\"\n";
+  script += "set yrange [*<-1.5:1.5<*]\nset offsets 0, 0, 0.2, 0.2\n";
   for (int w = 0; w < 2; ++w)
     script += std::string("set title \"") + wheels[w] +
-              " wheel: frequency − time domain (±1 dB dashed)\"\nset ylabel \"difference "
-              "[dB]\"\nset arrow 1 from graph 0, first 1 to graph 1, first 1 nohead dt 2\nset "
-              "arrow 2 from graph 0, first -1 to graph 1, first -1 nohead dt 2\nplot " +
-              gnuplotQuote(files[w]) + " using 1:4 with impulses lw 3 notitle\nunset arrow\n";
+              " wheel: frequency − time domain (dashed: ±1 dB)\"\nset ylabel \"difference "
+              "[dB]\"\nplot " +
+              gnuplotQuote(files[w]) +
+              " using 1:4 with impulses lw 3 notitle, 1 with lines dt 2 lc rgb \"black\" "
+              "notitle, -1 with lines dt 2 lc rgb \"black\" notitle\n";
   script += "unset multiplot\n";
   fig.setScript(script);
   fig.render(ctx.results);

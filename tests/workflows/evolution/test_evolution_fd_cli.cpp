@@ -45,20 +45,20 @@ TEST(EvolutionFrequencyDomain, BadKeysExitWithStatus2AndTheirPaths) {
       {"evolution.frequency_domain.track_wear=sometimes",
        "/evolution/frequency_domain/track_wear"}};
   for (const auto& [set, path] : cases) {
-    const auto r = runShort(dir, {set});
+    const auto r = runShort(dir.path(), {set});
     EXPECT_EQ(r.exit_status, 2) << set << "\n" << r.err;
     EXPECT_NE(r.err.find(path), std::string::npos) << set << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir / "out" / "summary.json")) << set << ": something was written";
   }
   // The allowed values are named.
-  const auto r = runShort(dir, {"evolution.method=spectral"});
+  const auto r = runShort(dir.path(), {"evolution.method=spectral"});
   for (const char* v : {"time_domain", "frequency_domain", "compare_methods"})
     EXPECT_NE(r.err.find(v), std::string::npos) << r.err;
 }
 
 TEST(EvolutionFrequencyDomain, ShortRunWritesTheOutputsOfTheLoopAndItsOwn) {
   test::TempDir dir("evo_fd_run");
-  const auto r = runShort(dir, {});
+  const auto r = runShort(dir.path(), {});
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const fs::path out = dir / "out";
   const Json s = readJsonFile(out / "summary.json");
