@@ -89,5 +89,56 @@ TEST(EvolutionFrequencyDomain, ShortRunWritesTheOutputsOfTheLoopAndItsOwn) {
   EXPECT_GT(l13, 10.0 * l12);
 }
 
+TEST(EvolutionFrequencyDomain, ResumeFromACheckpointEndsBitForBitAndIndependentOfJobs) {
+  // The transfer and the track wear come back from the checkpoint of iteration 1: with
+  // the default refresh factor and track_wear = first_iteration iterations 2 and 3 use
+  // them without a new simulation.
+  test::TempDir dir("evo_fd_resume");
+  const std::vector<std::string> sets = {"evolution.frequency_domain.refresh_factor=3",
+                                         "evolution.frequency_domain.track_wear=first_iteration"};
+  test::writeFile(dir / "short.json", kShort);
+  auto args = [&](const std::string& out, const std::string& jobs) {
+    std::vector<std::string> a = {
+        "run", (dir / "short.json").string(), "--out", out, "--quiet", "--jobs", jobs};
+    for (const std::string& s : sets) {
+      a.push_back("--set");
+      a.push_back(s);
+    }
+    return a;
+  };
+  const std::map<std::string, std::string> env = {
+      {"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
+  const fs::path full = dir / "full", part = dir / "part";
+  ASSERT_EQ(test::runPolywear(args(full.string(), "1"), env).exit_status, 0);
+  const Json sf = readJsonFile(full / "summary.json");
+  ASSERT_EQ(sf["refreshed_iterations"], Json::array({1})) << "a refresh would hide the restore";
+  fs::copy(full, part, fs::copy_options::recursive);
+  // What iterations 2 and 3 wrote is gone, so the files compared below are written anew.
+  for (const char* f :
+       {"checkpoint/iteration_00002.json", "checkpoint/iteration_00003.json", "oor_vs_angle.csv",
+        "oor_orders.csv", "wear_vs_angle.csv", "wear_transfer.csv", "summary.json"})
+    fs::remove(part / f);
+  auto a = args(part.string(), "2");
+  a.push_back("--resume");
+  const auto r = test::runPolywear(a, env);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  for (const char* f : {"oor_vs_angle.csv", "oor_orders.csv", "wear_vs_angle.csv",
+                        "wear_transfer.csv", "checkpoint/iteration_00003.json"}) {
+    std::string x = test::readFile(full / f), y = test::readFile(part / f);
+    if (std::string(f).rfind("checkpoint", 0) == 0) {
+      Json jx = Json::parse(x), jy = Json::parse(y);
+      jx.erase("wall_s");
+      jy.erase("wall_s");
+      EXPECT_EQ(jx, jy) << f;
+    } else {
+      EXPECT_EQ(x, y) << f << " differs";
+    }
+  }
+  Json sp = readJsonFile(part / "summary.json"), sf2 = sf;
+  sp.erase("wall_time_s");
+  sf2.erase("wall_time_s");
+  EXPECT_EQ(sf2, sp);
+}
+
 }  // namespace
 }  // namespace polywear
