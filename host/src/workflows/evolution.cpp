@@ -639,8 +639,8 @@ void run(RunContext& ctx) {
   };
 
   // Runs the work of iteration i; a contact loss or a failed run ends the run (exit 3)
-  // with the iterations so far written.
-  auto guarded = [&](int i, const std::string& hint_first, const std::function<void()>& work) {
+  // with the iterations so far written. `hint` follows the contact loss's message.
+  auto guarded = [&](int i, const std::string& hint, const std::function<void()>& work) {
     try {
       work();
     } catch (const model::ContactLossError& err) {
@@ -650,12 +650,6 @@ void run(RunContext& ctx) {
                                 {"track_position_m", err.track_position_m},
                                 {"wheel", err.side == 0 ? "left" : "right"}};
       writeResults(ctx, history, max_order, status, true);
-      // In the first iteration the OOR is the initial one: the excitation itself throws the
-      // wheel off; later it is the OOR the amplification has grown.
-      const std::string hint = i == 1 ? hint_first
-                                      : "; the OOR grew too large for the wheel to stay on the "
-                                        "rail. Try a smaller evolution.amplification (now " +
-                                            formatNumber(k) + ") with more iterations";
       throw RunError(std::string(err.what()) + " in iteration " + std::to_string(i) + hint +
                      ". Iterations 0.." + std::to_string(i - 1) + " are kept in " +
                      ctx.results.root().string());
@@ -669,6 +663,10 @@ void run(RunContext& ctx) {
   const std::string lift_hint =
       "; the excitation lifts the wheel off the rail before any wear was applied. Reduce the "
       "excitation, or let the wheel fly with simulation.allow_flight = true";
+  const std::string grown_hint =
+      "; the OOR grew too large for the wheel to stay on the rail. Try a smaller "
+      "evolution.amplification (now " +
+      formatNumber(k) + ") with more iterations";
 
   if (!frequency_domain) {
     ctx.progress.start("evolution", iterations * revs_per_iteration);
@@ -677,7 +675,9 @@ void run(RunContext& ctx) {
       const auto wall0 = std::chrono::steady_clock::now();
       const IterationState& prev = history.back();
       WheelGrids wear;
-      guarded(i, lift_hint, [&] {
+      // In the first iteration the OOR is the initial one: the excitation itself throws the
+      // wheel off; later it is the OOR the amplification has grown.
+      guarded(i, i == 1 ? lift_hint : grown_hint, [&] {
         wear = simulateWear(i, prev.oor, [&](double p) {
           ctx.progress.update(done_before(i) + p, "iteration " + std::to_string(i) + "/" +
                                                       std::to_string(iterations) + ", revolution " +
@@ -752,7 +752,7 @@ void run(RunContext& ctx) {
         ms.seed = c.seed;
         ms.circumference_m = C;
         std::array<std::vector<frf::FrfPoint>, 2> points;
-        guarded(i, "; a probe run of the wear transfer lifts the wheel off the rail", [&] {
+        guarded(i, i == 1 ? lift_hint : grown_hint, [&] {
           parallelFor(2, ctx.options.jobs, [&](std::size_t r) {
             points[r] = frf::calcMultiOrderFrf(ms, r == 0 ? in_phase : anti_phase);
           });
@@ -917,11 +917,13 @@ void runCompareMethods(RunContext& ctx) {
   std::string files[2];
   for (int w = 0; w < 2; ++w) {
     CsvTable d;
-    std::vector<double> dw(c_diff.begin() + w * max_order, c_diff.begin() + (w + 1) * max_order);
+    std::vector<double> dw(c_diff.begin() + w * max_order, c_diff.begin() + (w + 1) * max_order),
+        cw(c_compared.begin() + w * max_order, c_compared.begin() + (w + 1) * max_order);
     d.add("order", orders)
         .add("level_time_domain_dB", td[w])
         .add("level_frequency_domain_dB", fd[w])
-        .add("difference_dB", dw);
+        .add("difference_dB", dw)
+        .add("compared", cw);
     files[w] = fig.addData(wheels[w], d);
   }
   const std::string it = sub_summary[0]["iterations_done"].dump();
@@ -930,15 +932,21 @@ void runCompareMethods(RunContext& ctx) {
               "\"\nset ylabel \"roughness level [dB re 1 µm]\"\nplot " + gnuplotQuote(files[w]) +
               " using 1:2 with linespoints pt 7 ps 0.6 title \"time domain\", " +
               gnuplotQuote(files[w]) +
-              " using 1:3 with linespoints pt 6 ps 0.9 title \"frequency domain\"\n";
+              " using 1:3 with linespoints pt 6 ps 0.9 title \"frequency domain\", " +
+              formatNumber(kCompareFloor_dB) +
+              " with lines dt 3 lc rgb \"#777777\" title \"compared above\"\n";
   script += "set yrange [*<-1.5:1.5<*]\nset offsets 0, 0, 0.2, 0.2\n";
   for (int w = 0; w < 2; ++w)
     script += std::string("set title \"") + wheels[w] +
               " wheel: frequency − time domain (dashed: ±1 dB)\"\nset ylabel \"difference "
               "[dB]\"\nplot " +
               gnuplotQuote(files[w]) +
-              " using 1:4 with impulses lw 3 notitle, 1 with lines dt 2 lc rgb \"black\" "
-              "notitle, -1 with lines dt 2 lc rgb \"black\" notitle\n";
+              " using 1:($5 > 0 ? $4 : 1/0) with impulses lw 3 lc rgb \"#1f77b4\" title "
+              "\"compared\", " +
+              gnuplotQuote(files[w]) +
+              " using 1:($5 > 0 ? 1/0 : $4) with impulses lw 3 lc rgb \"#bbbbbb\" title \"level "
+              "below the comparison floor\", 1 with lines dt 2 lc rgb \"black\" notitle, -1 "
+              "with lines dt 2 lc rgb \"black\" notitle\n";
   script += "unset multiplot\n";
   fig.setScript(script);
   fig.render(ctx.results);
