@@ -193,7 +193,7 @@ TEST(References, TheCheckerFindsDanglingCitations) {
                   .empty());
   EXPECT_TRUE(c.check("host/x.cpp", "// the update of METHOD §3\n// step 4\n").empty());
   for (const char* bad :
-       {"METHOD §99", "METHOD §3 step 9", "METHOD §10–§12", "ARCHITECTURE \"Results folder\"",
+       {"METHOD §99", "METHOD §3 step 9", "METHOD §10–§13", "ARCHITECTURE \"Results folder\"",
         "METHOD 3", "ARCHITECTURE §42", "the shared sections come from schema_parts.h",
         "see NOTES.md", "experiments/no_such_experiment.json"})
     EXPECT_EQ(c.check("host/x.cpp", bad).size(), 1u) << bad;

@@ -422,8 +422,8 @@ struct FrequencyDomainState {
   Json toJson(bool derived) const {
     Json j = {{"transfer_derived", derived}, {"probe_amplitude_m", probe_amplitude_m}};
     for (int e = 0; e < 4; ++e) {
-      std::vector<frf::Complex> h(transfer.h.size());
-      for (std::size_t n = 0; n < h.size(); ++n) h[n] = transfer.h[n][static_cast<std::size_t>(e)];
+      std::vector<frf::Complex> h(transfer.per_order.size());
+      for (std::size_t n = 0; n < h.size(); ++n) h[n] = transfer.per_order[n][static_cast<std::size_t>(e)];
       j["transfer"][kTransferEntryNames[e]] = complexJson(h);
     }
     if (have_track) {
@@ -437,11 +437,11 @@ struct FrequencyDomainState {
     FrequencyDomainState st;
     st.have_transfer = true;
     st.probe_amplitude_m = j["probe_amplitude_m"].get<std::vector<double>>();
-    st.transfer.h.assign(st.probe_amplitude_m.size() + 1, {0.0, 0.0, 0.0, 0.0});
+    st.transfer.per_order.assign(st.probe_amplitude_m.size() + 1, {0.0, 0.0, 0.0, 0.0});
     for (int e = 0; e < 4; ++e) {
       const std::vector<frf::Complex> h = complexFromJson(j["transfer"][kTransferEntryNames[e]]);
       for (std::size_t n = 0; n < h.size(); ++n)
-        st.transfer.h[n][static_cast<std::size_t>(e)] = h[n];
+        st.transfer.per_order[n][static_cast<std::size_t>(e)] = h[n];
     }
     if (j.contains("track_wear_m")) {
       st.have_track = true;

@@ -16,7 +16,7 @@ WheelsetTransfer wheelsetTransferFrom(const std::vector<frf::FrfPoint>& in_phase
   if (in_phase.size() != anti_phase.size())
     throw std::invalid_argument("in-phase and anti-phase probes cover different orders");
   WheelsetTransfer t;
-  t.h.assign(in_phase.size() + 1, {0.0, 0.0, 0.0, 0.0});
+  t.per_order.assign(in_phase.size() + 1, {0.0, 0.0, 0.0, 0.0});
   for (std::size_t i = 0; i < in_phase.size(); ++i) {
     const frf::FrfPoint &p = in_phase[i], &q = anti_phase[i];
     if (p.order != static_cast<int>(i) + 1 || q.order != p.order || p.transfer.size() < 2 ||
@@ -27,7 +27,7 @@ WheelsetTransfer wheelsetTransferFrom(const std::vector<frf::FrfPoint>& in_phase
                        right_in = p.transfer[0] - p.transfer[1],
                        left_anti = q.transfer[1] + q.transfer[0],
                        right_anti = q.transfer[1] - q.transfer[0];
-    auto& h = t.h[i + 1];
+    auto& h = t.per_order[i + 1];
     h[WheelsetTransfer::LeftLeft] = 0.5 * (left_in + left_anti);
     h[WheelsetTransfer::LeftRight] = 0.5 * (left_in - left_anti);
     h[WheelsetTransfer::RightLeft] = 0.5 * (right_in + right_anti);
@@ -58,7 +58,7 @@ std::array<std::vector<frf::Complex>, 2> calcModelWear(
   std::array<std::vector<frf::Complex>, 2> w;
   for (int s = 0; s < 2; ++s) w[s].assign(static_cast<std::size_t>(N) + 1, 0.0);
   for (std::size_t n = 1; n <= static_cast<std::size_t>(N); ++n) {
-    const auto& h = transfer.h[n];
+    const auto& h = transfer.per_order[n];
     w[0][n] = h[WheelsetTransfer::LeftLeft] * xl[n] + h[WheelsetTransfer::LeftRight] * xr[n];
     w[1][n] = h[WheelsetTransfer::RightLeft] * xl[n] + h[WheelsetTransfer::RightRight] * xr[n];
     for (int s = 0; s < 2; ++s)

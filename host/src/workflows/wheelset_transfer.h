@@ -23,8 +23,8 @@ namespace polywear {
 struct WheelsetTransfer {
   enum Entry { LeftLeft = 0, LeftRight = 1, RightLeft = 2, RightRight = 3 };
   /** [n][Entry]: wear of the first wheel per OOR of the second, dimensionless. **/
-  std::vector<std::array<frf::Complex, 4>> h;
-  int maxOrder() const { return static_cast<int>(h.size()) - 1; }
+  std::vector<std::array<frf::Complex, 4>> per_order;
+  int maxOrder() const { return static_cast<int>(per_order.size()) - 1; }
 };
 
 /** The matrix of every order from the in-phase and anti-phase points of

@@ -31,7 +31,7 @@ std::vector<double> plus(std::vector<double> a, const std::vector<double>& b) {
 
 WheelsetTransfer uniformTransfer(Complex ll, Complex lr, Complex rl, Complex rr) {
   WheelsetTransfer t;
-  t.h.assign(kN + 1, {ll, lr, rl, rr});
+  t.per_order.assign(kN + 1, {ll, lr, rl, rr});
   return t;
 }
 
@@ -148,7 +148,7 @@ TEST(FrequencyDomainEvolution, InAndAntiPhaseProbesSeparateAllFourEntries) {
   ASSERT_EQ(t.maxOrder(), kN);
   for (int n = 1; n <= kN; ++n)
     for (int e = 0; e < 4; ++e)
-      EXPECT_NEAR(std::abs(t.h[n][e] - H(n)[e]), 0.0, 1e-12 * std::abs(H(n)[e]))
+      EXPECT_NEAR(std::abs(t.per_order[n][e] - H(n)[e]), 0.0, 1e-12 * std::abs(H(n)[e]))
           << "order " << n << " entry " << e;
 }
 
