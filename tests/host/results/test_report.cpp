@@ -61,8 +61,8 @@ TEST(Report, FailedRunShowsItsMessageEscaped) {
 TEST(Report, UnknownTypeGetsTheGenericPageWithAHeatMapOfItsMap) {
   test::TempDir dir("report_unknown");
   writeJson(dir / "resolved.json",
-            {{"type", "wear_map"}, {"title", "A map </script> title"}, {"seed", 7}});
-  writeJson(dir / "summary.json", {{"type", "wear_map"},
+            {{"type", "tendency_scan"}, {"title", "A map </script> title"}, {"seed", 7}});
+  writeJson(dir / "summary.json", {{"type", "tendency_scan"},
                                    {"dominant_order", 11},
                                    {"note", "from </script> a plug-in"},
                                    {"speeds_kmh", Json::array({60, 70, 80})},
@@ -72,12 +72,12 @@ TEST(Report, UnknownTypeGetsTheGenericPageWithAHeatMapOfItsMap) {
     for (int n = 1; n <= 4; ++n)
       csv +=
           std::to_string(v) + "," + std::to_string(n) + "," + std::to_string(0.1 * (n - 2)) + "\n";
-  test::writeFile(dir / "wear_map.csv", csv);
+  test::writeFile(dir / "tendency_scan.csv", csv);
   test::writeFile(dir / "figures" / "map.png", "not looked at");
   const std::string html = buildReportHtml(dir.path());
   const std::string dom = test::stripScripts(html);
 
-  EXPECT_NE(dom.find("no report section for the experiment type 'wear_map'"), std::string::npos);
+  EXPECT_NE(dom.find("no report section for the experiment type 'tendency_scan'"), std::string::npos);
   // Every scalar key and short list is shown with its path; the long list is not.
   std::vector<std::string> paths;
   for (const test::ShownValue& v : test::shownSummaryValues(dom)) {
@@ -85,7 +85,7 @@ TEST(Report, UnknownTypeGetsTheGenericPageWithAHeatMapOfItsMap) {
     EXPECT_EQ(test::compareWithSummary(readJsonFile(dir / "summary.json"), v), "") << v.path;
   }
   EXPECT_EQ(paths, (std::vector<std::string>{"/type", "/dominant_order", "/note", "/speeds_kmh"}));
-  EXPECT_NE(dom.find("href=\"wear_map.csv\""), std::string::npos);
+  EXPECT_NE(dom.find("href=\"tendency_scan.csv\""), std::string::npos);
   EXPECT_NE(dom.find("<img src=\"figures/map.png\""), std::string::npos);
   const Json charts = test::chartSpecs(html);
   ASSERT_EQ(charts.size(), 1u);
