@@ -251,10 +251,12 @@ TEST_F(CompareContact, AUsersOwnPluginFromAPluginPathIsComparedWithTheShippedOne
   EXPECT_TRUE(own["frf"]["stable"].get<bool>());
   EXPECT_EQ(own["frf"]["dominant_order"], s["models"][0]["frf"]["dominant_order"]);
   bool listed = false;
-  for (const Json& p : readJsonFile(dir / "own" / "resolved.json")["provenance"]["plugins"])
+  const Json plugins = readJsonFile(dir / "own" / "resolved.json")["provenance"]["plugins"];
+  for (const Json& p : plugins)
     if (p["plugin"] == "fixture_tanh_creep")
       listed = p["file"].get<std::string>().find(FIXTURE_PLUGIN_DIR) == 0;
-  EXPECT_TRUE(listed) << "the resolved configuration names the plug-in's file";
+  EXPECT_TRUE(listed) << "the resolved configuration names the plug-in's file in "
+                      << FIXTURE_PLUGIN_DIR << ": " << plugins.dump();
 }
 
 }  // namespace
