@@ -20,6 +20,17 @@ TEST(ExperimentFiles, EachRunsAndWritesItsSummary) {
     test::TempDir dir("expfile");
     auto r = test::runPolywear(
         {"run", f.string(), "--out", (dir / "out").string(), "--quiet", "--jobs", "2"});
+    // The full FRA class 5 case at the published amplification 1e4 stops at the OOR limit
+    // (exit 3, the iterations done kept): its flange-contact wear, amplified 1e4 times,
+    // changes the OOR by tens of µm per iteration (models/experiments/README.md).
+    if (f.filename() == "evolution_fra5_full_sleepers_1000rev.json") {
+      EXPECT_EQ(r.exit_status, 3) << f << "\n" << r.err;
+      const Json s = readJsonFile(dir / "out" / "summary.json");
+      EXPECT_EQ(s["status"], "failed") << f;
+      EXPECT_TRUE(s.contains("oor_limit") && s["oor_limit"].is_object()) << f;
+      EXPECT_TRUE(fs::exists(dir / "out" / "index.html")) << f << ": no report";
+      continue;
+    }
     EXPECT_EQ(r.exit_status, 0) << f << "\n" << r.err;
     if (r.exit_status != 0) continue;
     const Json s = readJsonFile(dir / "out" / "summary.json");
