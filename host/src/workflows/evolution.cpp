@@ -423,7 +423,8 @@ struct FrequencyDomainState {
     Json j = {{"transfer_derived", derived}, {"probe_amplitude_m", probe_amplitude_m}};
     for (int e = 0; e < 4; ++e) {
       std::vector<frf::Complex> h(transfer.per_order.size());
-      for (std::size_t n = 0; n < h.size(); ++n) h[n] = transfer.per_order[n][static_cast<std::size_t>(e)];
+      for (std::size_t n = 0; n < h.size(); ++n)
+        h[n] = transfer.per_order[n][static_cast<std::size_t>(e)];
       j["transfer"][kTransferEntryNames[e]] = complexJson(h);
     }
     if (have_track) {
