@@ -86,6 +86,15 @@ const ParameterTable<SuspensionParams>& suspensionParameters() {
             "the frame the springs are tied to runs along the track's mean line (the average of "
             "both rails' irregularity, cross level as roll) like a bogie guided by the track; "
             "false: a straight line");
+    t.add("frame_wheelbase_m", &P::frame_wheelbase_m)
+        .min(0)
+        .max(20)
+        .def(2.8)
+        .unit("m")
+        .describe(
+            "with frame_follows_track: the frame heads along the chord of the mean line between "
+            "this wheelset and the bogie's other wheelset this far behind, as a two-axle bogie "
+            "frame does (assumed 2.8 m); 0: along the mean line's own slope at the wheelset");
     return t;
   }();
   return table;

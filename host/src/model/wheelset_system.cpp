@@ -179,15 +179,24 @@ void WheelsetSystem::Impl::frameAttachment(double t, double sigma, Vec3& pos, Ve
   inputs->rail_vertical_m[1].evaluate(x, zr, dzr);
   inputs->rail_lateral_m[0].evaluate(x, yl, dyl, ddyl);
   inputs->rail_lateral_m[1].evaluate(x, yr, dyr, ddyr);
-  // Mean line: lateral and vertical offset, its direction (yaw) and cross level (roll).
+  // Mean line: lateral and vertical offset, cross level (roll) and heading (yaw).
   const double l = p.lateral_half_spacing_m, half = rail_half_spacing;
   const double y = 0.5 * (yl + yr), z = 0.5 * (zl + zr), roll = (zl - zr) / (2.0 * half);
   const double dy = 0.5 * (dyl + dyr), dz = 0.5 * (dzl + dzr), droll = (dzl - dzr) / (2.0 * half);
-  const double ddy = 0.5 * (ddyl + ddyr);
-  const double yaw = dy;  // small angles: the line's slope
+  // Heading: the chord to the bogie's other wheelset a wheelbase behind (its yaw rate is
+  // V times the difference of the slopes at the two wheelsets over the wheelbase), or
+  // with no wheelbase the slope here (yaw rate V y″).
+  double yaw = dy, yaw_rate = 0.5 * V * (ddyl + ddyr);
+  const double w = p.frame_wheelbase_m;
+  if (w > 0.0) {
+    double yl_b = 0, dyl_b = 0, yr_b = 0, dyr_b = 0;
+    inputs->rail_lateral_m[0].evaluate(x - w, yl_b, dyl_b);
+    inputs->rail_lateral_m[1].evaluate(x - w, yr_b, dyr_b);
+    yaw = (y - 0.5 * (yl_b + yr_b)) / w;
+    yaw_rate = V * (dy - 0.5 * (dyl_b + dyr_b)) / w;
+  }
   pos += Vec3(-sigma * l * yaw, y, z + sigma * l * roll);
-  // d/dt = V d/dx; the yaw rate is V y″.
-  vel = Vec3(-sigma * l * V * ddy, V * dy, V * (dz + sigma * l * droll));
+  vel = Vec3(-sigma * l * yaw_rate, V * dy, V * (dz + sigma * l * droll));
 }
 
 void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRecord& rec) const {
@@ -221,6 +230,7 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
   rec.track_position_m = x_track;
   rec.rail_vertical_m = z_irr;
   rec.rail_slope = dz_irr;
+  rec.rail_lateral_m = y_irr;
   rec.lateral_shift_m = p_O[1] - y_rail;
   model->geometry->find(side, rec.lateral_shift_m, roll - roll_S, rec.geometry);
   const geometry::WheelRailContact& g = rec.geometry;
@@ -315,18 +325,21 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
     return;
   }
   const ContactOutput& o = rec.output;
+  // A model that does not compute the spin moment reports NaN (values.h; Polach's method
+  // gives none): it applies no moment. Any other non-finite value is a failure.
   if (!std::isfinite(o.normal_force_N) || !std::isfinite(o.force_longitudinal_N) ||
-      !std::isfinite(o.force_lateral_N) || !std::isfinite(o.spin_moment_Nm)) {
+      !std::isfinite(o.force_lateral_N) || std::isinf(o.spin_moment_Nm)) {
     fail(std::string("contact plug-in '") + c.info().name + "' (" + c.info().file.string() +
          ") returned a non-finite force " + where(t, x_track) + " (N = " +
          formatNumber(o.normal_force_N) + " N, Fx = " + formatNumber(o.force_longitudinal_N) +
-         " N, Fy = " + formatNumber(o.force_lateral_N) + " N)");
+         " N, Fy = " + formatNumber(o.force_lateral_N) +
+         " N, Mz = " + formatNumber(o.spin_moment_Nm) + " N m)");
     rec.output = ContactOutput{};
     return;
   }
   rec.force_G =
       o.normal_force_N * Vec3(n) + o.force_longitudinal_N * Vec3(x_C) + o.force_lateral_N * y_C;
-  rec.moment_G = o.spin_moment_Nm * Vec3(n);
+  rec.moment_G = (std::isnan(o.spin_moment_Nm) ? 0.0 : o.spin_moment_Nm) * Vec3(n);
 }
 
 namespace {
@@ -584,8 +597,8 @@ std::vector<WheelsetSystem::Coordinate> WheelsetSystem::coordinates() const {
   }
   if (model_.rail_pads.enabled)
     for (int side = 0; side < 2; ++side)
-      c.push_back({side == 0 ? "left_rail" : "right_rail", "vertical", "m", im.rq[side],
-                   im.ru[side]});
+      c.push_back(
+          {side == 0 ? "left_rail" : "right_rail", "vertical", "m", im.rq[side], im.ru[side]});
   return c;
 }
 

@@ -455,23 +455,23 @@ std::vector<KeyNumber> wearFrfKeyNumbers(const ReportFolder& f) {
   return k;
 }
 
-/** Indices of the sweep points flagged unstable (summary "unstable": booleans per point,
-or wear_frf.csv column "unstable"). **/
+/** Indices of the sweep points flagged unstable (summary "stable": a boolean per point,
+false where the running system is unstable; or wear_frf.csv column "stable", 0 there). **/
 std::vector<std::size_t> unstablePoints(const ReportFolder& f) {
   std::vector<std::size_t> out;
-  const Json* u = f.find("/unstable");
+  const Json* u = f.find("/stable");
   if (u && u->is_array()) {
     for (std::size_t i = 0; i < u->size(); ++i)
-      if (((*u)[i].is_boolean() && (*u)[i].get<bool>()) ||
-          ((*u)[i].is_number() && (*u)[i].get<double>() != 0.0))
+      if (((*u)[i].is_boolean() && !(*u)[i].get<bool>()) ||
+          ((*u)[i].is_number() && (*u)[i].get<double>() == 0.0))
         out.push_back(i);
     return out;
   }
   if (std::find(f.csv_files.begin(), f.csv_files.end(), "wear_frf.csv") != f.csv_files.end())
-    if (const std::optional<CsvData> t = f.csv("wear_frf.csv"); t && t->has("unstable")) {
-      const std::vector<double> v = t->numbers("unstable");
+    if (const std::optional<CsvData> t = f.csv("wear_frf.csv"); t && t->has("stable")) {
+      const std::vector<double> v = t->numbers("stable");
       for (std::size_t i = 0; i < v.size(); ++i)
-        if (std::isfinite(v[i]) && v[i] != 0.0) out.push_back(i);
+        if (std::isfinite(v[i]) && v[i] == 0.0) out.push_back(i);
     }
   return out;
 }
@@ -1016,6 +1016,7 @@ std::vector<KeyNumber> contactPhaseKeyNumbers(const ReportFolder& f) {
   const std::vector<double> fr = numbersAt(f, "/frequency_Hz");
   std::vector<KeyNumber> k = {{"order of the harmonic", summaryCell(f, "/order")},
                               {"frequencies", numberCell(static_cast<double>(fr.size()))}};
+  if (f.find("/speed_kmh")) k.push_back({"speed", summaryCell(f, "/speed_kmh", "km/h")});
   if (!fr.empty()) {
     k.push_back({"from", summaryCell(f, "/frequency_Hz/0", "Hz")});
     k.push_back({"to", summaryCell(f, "/frequency_Hz/" + str(fr.size() - 1), "Hz")});
@@ -1023,38 +1024,59 @@ std::vector<KeyNumber> contactPhaseKeyNumbers(const ReportFolder& f) {
   return k;
 }
 
+/** The responses of one channel and wheel: summary /CHANNEL/WHEEL/QUANTITY (or, from an
+older polywear, /CHANNEL/QUANTITY, the mean of both wheels). **/
+std::vector<std::pair<std::string, std::string>> contactPhaseGroups(const ReportFolder& f) {
+  std::vector<std::pair<std::string, std::string>> g;  // (label, pointer)
+  for (const char* channel : {"oor", "rail"}) {
+    const Json* c = f.find(std::string("/") + channel);
+    if (!c || !c->is_object()) continue;
+    const std::string what = std::string(channel) == "oor" ? "wheel OOR" : "rail irregularity";
+    bool per_wheel = false;
+    for (const char* wheel : {"left", "right"})
+      if (c->contains(wheel)) {
+        per_wheel = true;
+        g.push_back({what + ", " + wheel + " wheel", std::string("/") + channel + "/" + wheel});
+      }
+    if (!per_wheel) g.push_back({what + " (mean of both wheels)", std::string("/") + channel});
+  }
+  return g;
+}
+
 void contactPhaseSection(SectionContext& ctx) {
   const ReportFolder& f = ctx.folder;
   ctx.page.beginSection("Amplitude and phase of the contact responses", "responses");
   const std::vector<double> fr = numbersAt(f, "/frequency_Hz");
-  bool any = false;
-  for (const char* channel : {"oor", "rail"}) {
-    const Json* c = f.find(std::string("/") + channel);
-    if (!c || !c->is_object()) continue;
-    any = true;
+  const auto groups = contactPhaseGroups(f);
+  for (const auto& [what, base] : groups) {
+    const Json* c = f.find(base);
     Json phase = Json::array(), amp = Json::array();
     for (const auto& [q, v] : c->items()) {
-      const std::string p = std::string("/") + channel + "/" + q;
+      if (!v.is_object()) continue;
+      const std::string p = base + "/" + q;
       phase.push_back(series(q, fr, numbersAt(f, p + "/phase_deg")));
       const Json* unit = f.find(p + "/unit");
       amp.push_back(
           series(q + (unit && unit->is_string() ? " [" + unit->get<std::string>() + "]" : ""), fr,
                  numbersAt(f, p + "/amplitude")));
     }
-    const std::string what = std::string(channel) == "oor" ? "wheel OOR" : "rail irregularity";
     Json ps =
         linesSpec("Phase of each response against the " + what, axis("frequency [Hz]"),
                   {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}, {"interval", 90}}, phase);
-    ps["toggle_group"] = std::string("responses to the ") + what;
+    ps["toggle_group"] = "responses to the " + what;
     ctx.page.chart(ps);
     Json as = linesSpec("Amplitude of each response per m of " + what, axis("frequency [Hz]"),
                         axis("amplitude per m", true), amp);
-    as["toggle_group"] = std::string("responses to the ") + what;
+    as["toggle_group"] = "responses to the " + what;
     ctx.page.chart(as);
   }
-  if (!any) ctx.missing("The responses", "oor or rail");
-  ctx.figure("contact_phase_amplitude", "Amplitudes (gnuplot)");
-  ctx.figure("contact_phase_phase", "Phases (gnuplot)");
+  if (groups.empty()) ctx.missing("The responses", "oor or rail");
+  if (fr.size() == 1) {
+    ctx.figure("contact_phase_at_speed", "Phases and relative amplitudes at one speed (gnuplot)");
+  } else {
+    ctx.figure("contact_phase_amplitude", "Amplitudes (gnuplot)");
+    ctx.figure("contact_phase_phase", "Phases (gnuplot)");
+  }
   ctx.page.endSection();
 }
 
@@ -1062,13 +1084,472 @@ void contactPhaseOverlay(const std::vector<ComparedRun>& runs, ReportPage& page)
   page.beginSection("Phase of the wear, overlaid", "overlay");
   Json all = Json::array();
   for (const ComparedRun& r : runs)
-    for (const char* channel : {"oor", "rail"})
-      if (r.folder->find(std::string("/") + channel + "/wear"))
-        all.push_back(series(r.label + " (" + channel + ")", numbersAt(*r.folder, "/frequency_Hz"),
-                             numbersAt(*r.folder, std::string("/") + channel + "/wear/phase_deg")));
+    for (const auto& [what, base] : contactPhaseGroups(*r.folder))
+      if (r.folder->find(base + "/wear_depth"))
+        all.push_back(series(r.label + " (" + what + ")", numbersAt(*r.folder, "/frequency_Hz"),
+                             numbersAt(*r.folder, base + "/wear_depth/phase_deg")));
   page.chart(linesSpec("Phase of the wear against the excitation", axis("frequency [Hz]"),
                        {{"label", "phase [deg]"}, {"min", -180}, {"max", 180}, {"interval", 90}},
                        all));
+  page.endSection();
+}
+
+// --- wear_map ----------------------------------------------------------------------------
+
+std::string listText(const Json* v) {
+  if (!v || !v->is_array()) return "–";
+  std::vector<int> n;
+  for (const Json& e : *v)
+    if (e.is_number()) n.push_back(static_cast<int>(std::lround(e.get<double>())));
+  return orderRanges(n);
+}
+
+std::vector<KeyNumber> wearMapKeyNumbers(const ReportFolder& f) {
+  const std::vector<double> v = numbersAt(f, "/speeds_kmh");
+  std::vector<KeyNumber> k = {{"input", summaryCell(f, "/input_kind")},
+                              {"speeds", numberCell(static_cast<double>(v.size()))},
+                              {"lowest order", summaryCell(f, "/first_order")},
+                              {"highest order", summaryCell(f, "/last_order")}};
+  if (!v.empty()) {
+    k.push_back({"from", summaryCell(f, "/speeds_kmh/0", "km/h")});
+    k.push_back({"to", summaryCell(f, "/speeds_kmh/" + str(v.size() - 1), "km/h")});
+  }
+  const Json* cases = f.find("/cases");
+  if (cases && cases->is_array())
+    for (std::size_t c = 0; c < cases->size(); ++c) {
+      const Json* l = f.find("/cases/" + str(c) + "/label");
+      const std::string label = l && l->is_string() ? l->get<std::string>() : "case " + str(c + 1);
+      k.push_back({label + ": dominant orders over the speeds",
+                   textCell(listText(f.find("/cases/" + str(c) + "/dominant_order")))});
+    }
+  return k;
+}
+
+void wearMapSection(SectionContext& ctx) {
+  const ReportFolder& f = ctx.folder;
+  ctx.page.beginSection("Evolution tendency over order and speed", "map");
+  std::string why;
+  const std::optional<CsvData> t = f.csv("wear_map.csv", &why);
+  const Json* cases = f.find("/cases");
+  if (!t || !t->has("speed_kmh") || !t->has("order") || !t->has("tendency")) {
+    ctx.page.note(
+        "The map is not shown: " + (t ? std::string("wear_map.csv lacks a column") : why) + ".");
+  } else {
+    const std::vector<double> sp = t->numbers("speed_kmh"), on = t->numbers("order"),
+                              et = t->numbers("tendency");
+    const std::vector<double> cs =
+        t->has("traction_case") ? t->numbers("traction_case") : std::vector<double>(sp.size(), 1.0);
+    const std::size_t n_cases = cases && cases->is_array() ? cases->size() : 1;
+    for (std::size_t c = 0; c < std::max<std::size_t>(n_cases, 1); ++c) {
+      std::vector<double> x, y, v;
+      for (std::size_t i = 0; i < sp.size(); ++i)
+        if (static_cast<std::size_t>(std::lround(cs[i])) == c + 1) {
+          x.push_back(sp[i]);
+          y.push_back(on[i]);
+          v.push_back(et[i]);
+        }
+      const Json* l = f.find("/cases/" + str(c) + "/label");
+      const std::string label = l && l->is_string() ? ", " + l->get<std::string>() : "";
+      ctx.page.chart(heatMapSpec("Tendency over speed and order" + label + " (> 0: grows)",
+                                 "speed [km/h]", "order", "tendency", x, y, v),
+                     "tall");
+    }
+  }
+  if (cases && cases->is_array()) {
+    Json all = Json::array();
+    for (std::size_t c = 0; c < cases->size(); ++c) {
+      const Json* l = f.find("/cases/" + str(c) + "/label");
+      all.push_back(series(l && l->is_string() ? l->get<std::string>() : "case " + str(c + 1),
+                           numbersAt(f, "/speeds_kmh"),
+                           numbersAt(f, "/cases/" + str(c) + "/dominant_order")));
+    }
+    ctx.page.chart(linesSpec("Dominant order against speed", axis("speed [km/h]"),
+                             {{"label", "dominant order"}, {"integer", true}}, all));
+    for (std::size_t c = 0; c < cases->size(); ++c) {
+      const Json* sp = f.find("/cases/" + str(c) + "/speeds");
+      if (!sp || !sp->is_array()) continue;
+      std::vector<std::vector<Cell>> rows;
+      for (std::size_t i = 0; i < sp->size(); ++i) {
+        const std::string p = "/cases/" + str(c) + "/speeds/" + str(i);
+        std::string b;
+        const Json* bs = f.find(p + "/boundaries");
+        if (bs && bs->is_array())
+          for (const Json& e : *bs) {
+            if (!b.empty()) b += "; ";
+            b += "order " + formatShort(e.value("order", NAN)) + " (" +
+                 formatShort(e.value("frequency_Hz", NAN)) + " Hz)";
+            if (e.contains("mode") && e["mode"].is_string())
+              b += " ≈ " + e["mode"].get<std::string>();
+          }
+        rows.push_back({summaryCell(f, p + "/speed_kmh", "km/h"), summaryCell(f, p + "/stable"),
+                        textCell(b.empty() ? "none" : b),
+                        textCell(listText(f.find(p + "/growing_orders"))),
+                        summaryCell(f, p + "/dominant_order")});
+      }
+      const Json* l = f.find("/cases/" + str(c) + "/label");
+      ctx.page.table(
+          {"speed", "stable", "boundaries (nearest mode)", "growing orders", "dominant order"},
+          rows, l && l->is_string() ? l->get<std::string>() : "");
+    }
+  } else {
+    ctx.missing("The per-speed table", "cases");
+  }
+  for (const std::string& fig : f.figures)
+    if (fig.rfind("figures/wear_map", 0) == 0)
+      ctx.figure(fig.substr(8, fig.size() - 12), "Tendency map (gnuplot)");
+  ctx.figure("dominant_order", "Dominant order against speed (gnuplot)");
+  ctx.page.endSection();
+}
+
+// --- modes -------------------------------------------------------------------------------
+
+std::vector<KeyNumber> modesKeyNumbers(const ReportFolder& f) {
+  std::vector<KeyNumber> k = {
+      {"P2, rigid contact (METHOD §5)", summaryCell(f, "/p2_rigid_contact_estimate_Hz", "Hz")}};
+  const Json* sp = f.find("/speeds");
+  if (sp && sp->is_array())
+    for (std::size_t i = 0; i < sp->size() && i < 4; ++i) {
+      const std::string p = "/speeds/" + str(i);
+      const std::string at = "at " + formatShort(numberAt(f, p + "/speed_kmh")) + " km/h: ";
+      k.push_back({at + "largest growth rate", summaryCell(f, p + "/growth_rate_1_per_s", "1/s")});
+      const Json* m = f.find(p + "/modes");
+      k.push_back({at + "modes", numberCell(m && m->is_array() ? double(m->size()) : NAN)});
+    }
+  return k;
+}
+
+void modesSection(SectionContext& ctx) {
+  const ReportFolder& f = ctx.folder;
+  ctx.page.beginSection("Modes of the running system", "modes");
+  const Json* sp = f.find("/speeds");
+  if (!sp || !sp->is_array()) {
+    ctx.missing("The modes", "speeds");
+  } else {
+    for (std::size_t i = 0; i < sp->size(); ++i) {
+      const std::string p = "/speeds/" + str(i);
+      const Json* modes = f.find(p + "/modes");
+      if (!modes || !modes->is_array()) continue;
+      std::vector<std::vector<Cell>> rows;
+      for (std::size_t m = 0; m < modes->size(); ++m) {
+        const std::string q = p + "/modes/" + str(m);
+        std::string shares;
+        const Json* e = f.find(q + "/energy_shares");
+        if (e && e->is_object()) {
+          std::vector<std::pair<double, std::string>> v;
+          for (const auto& [k, x] : e->items())
+            if (x.is_number()) v.push_back({x.get<double>(), k});
+          std::sort(v.rbegin(), v.rend());
+          for (std::size_t j = 0; j < v.size() && j < 3; ++j)
+            shares +=
+                (j ? ", " : "") + v[j].second + " " + formatShort(100.0 * v[j].first, 3) + " %";
+        }
+        rows.push_back({summaryCell(f, q + "/undamped_frequency_Hz", "Hz"),
+                        summaryCell(f, q + "/frequency_Hz", "Hz"),
+                        summaryCell(f, q + "/damping_ratio"), summaryCell(f, q + "/name"),
+                        textCell(shares)});
+      }
+      ctx.page.table({"undamped frequency", "damped frequency", "damping ratio", "mode",
+                      "largest shares of the kinetic energy"},
+                     rows, "at " + formatShort(numberAt(f, p + "/speed_kmh")) + " km/h");
+    }
+  }
+  ctx.figure("mode_shapes", "Share of each body and direction in each mode's kinetic energy");
+  ctx.figure("mode_frequencies", "Frequencies over speed");
+  ctx.page.endSection();
+}
+
+// --- track_tendency ------------------------------------------------------------------------
+
+std::vector<KeyNumber> trackTendencyKeyNumbers(const ReportFolder& f) {
+  std::vector<KeyNumber> k = {{"speed", summaryCell(f, "/speed_kmh", "km/h")},
+                              {"operating point", summaryCell(f, "/operating_point")},
+                              {"orders ranked highest, evolution loop",
+                               textCell(listText(f.find("/prediction/ranked_orders_loop")))},
+                              {"orders ranked highest, running",
+                               textCell(listText(f.find("/prediction/ranked_orders_running")))}};
+  const Json* in = f.find("/inputs");
+  if (in && in->is_object())
+    for (const auto& [name, v] : in->items())
+      k.push_back(
+          {name + ": dominant order", summaryCell(f, "/inputs/" + name + "/dominant_order")});
+  return k;
+}
+
+void trackTendencySection(SectionContext& ctx) {
+  const ReportFolder& f = ctx.folder;
+  ctx.page.beginSection("Tendency of each kind of input", "inputs");
+  std::string why;
+  const std::optional<CsvData> t = f.csv("transfers.csv", &why);
+  const Json* in = f.find("/inputs");
+  if (t && t->has("input") && t->has("order") && t->has("tendency") && in && in->is_object()) {
+    const std::vector<std::string> kind = t->text("input");
+    const std::vector<double> o = t->numbers("order"), e = t->numbers("tendency");
+    Json all = Json::array();
+    for (const auto& [name, v] : in->items()) {
+      std::vector<double> x, y;
+      for (std::size_t i = 0; i < kind.size(); ++i)
+        if (kind[i] == name) {
+          x.push_back(o[i]);
+          y.push_back(e[i]);
+        }
+      all.push_back(series(v.value("label", name), x, y));
+    }
+    Json spec = linesSpec("Tendency of each input (each normalised; > 0: grows)",
+                          {{"label", "order"}, {"integer", true}},
+                          {{"label", "tendency"}, {"min", -1}, {"max", 1}}, all);
+    spec["y_zero_line"] = true;
+    ctx.page.chart(spec);
+    std::vector<std::vector<Cell>> rows;
+    for (const auto& [name, v] : in->items()) {
+      std::string b;
+      if (v.contains("boundaries") && v["boundaries"].is_array())
+        for (const Json& x : v["boundaries"]) {
+          if (!b.empty()) b += "; ";
+          b += formatShort(x.value("frequency_Hz", NAN)) + " Hz";
+          if (x.contains("mode") && x["mode"].is_string())
+            b += " ≈ " + x["mode"].get<std::string>();
+        }
+      rows.push_back({textCell(v.value("label", name)), textCell(b.empty() ? "none" : b),
+                      textCell(listText(f.find("/inputs/" + name + "/growing_orders"))),
+                      summaryCell(f, "/inputs/" + name + "/dominant_order"),
+                      summaryCell(f, "/inputs/" + name + "/largest_other_part_ratio")});
+    }
+    ctx.page.table({"input", "boundaries (nearest mode)", "growing orders", "dominant order",
+                    "largest |other part| / |transfer|"},
+                   rows);
+  } else {
+    ctx.page.note("The transfers are not shown: " +
+                  (t ? std::string("transfers.csv or summary.json lacks a column or key") : why) +
+                  ".");
+  }
+  ctx.figure("tendency_by_input", "Tendency of each input (gnuplot)");
+  ctx.page.endSection();
+  ctx.page.beginSection("Combined indicator under the random track", "indicator");
+  const std::vector<double> n = numbersAt(f, "/orders");
+  if (n.empty()) {
+    ctx.missing("The indicator", "orders");
+  } else {
+    Json all = Json::array({series("evolution loop", n, numbersAt(f, "/prediction/loop_change_dB")),
+                            series("running", n, numbersAt(f, "/prediction/running_change_dB"))});
+    ctx.page.chart(linesSpec("Predicted change of each order's RMS amplitude per wheel",
+                             {{"label", "order"}, {"integer", true}}, axis("change [dB]"), all));
+  }
+  ctx.figure("indicator", "OOR feedback, track forcing and the predicted change (gnuplot)");
+  ctx.page.endSection();
+}
+
+// --- compare_contact -------------------------------------------------------------------
+
+std::vector<std::string> compareContactLabels(const ReportFolder& f) {
+  std::vector<std::string> out;
+  if (const Json* l = f.find("/labels"); l && l->is_array())
+    for (const Json& v : *l) out.push_back(v.is_string() ? v.get<std::string>() : v.dump());
+  return out;
+}
+
+std::vector<KeyNumber> compareContactKeyNumbers(const ReportFolder& f) {
+  std::vector<KeyNumber> k = {
+      {"speed", summaryCell(f, "/speed_kmh", "km/h")},
+      {"μN of the creep curves", summaryCell(f, "/creep_contact/muN_N", "N")}};
+  const std::vector<std::string> labels = compareContactLabels(f);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const std::string p = "/models/" + str(i);
+    if (f.find(p + "/frf")) {
+      k.push_back({labels[i] + ": dominant order", summaryCell(f, p + "/frf/dominant_order")});
+      k.push_back({labels[i] + ": boundary frequencies",
+                   summaryCell(f, p + "/frf/boundary_frequencies_Hz", "Hz")});
+    }
+    if (f.find(p + "/creep"))
+      k.push_back({labels[i] + ": one solution", summaryCell(f, p + "/creep/solve_time_us", "µs")});
+  }
+  return k;
+}
+
+/** The curves of creep_curves.csv for one curve name, one series per model. **/
+Json creepChart(const ReportFolder& f, const CsvData& t, const std::string& curve,
+                const std::string& x_column, double x_scale, const std::string& y_column,
+                double y_sign, const std::string& title, const std::string& x_label,
+                const std::string& y_label) {
+  const std::vector<std::string> model = t.text("model"), name = t.text("curve");
+  const std::vector<double> x = t.numbers(x_column), y = t.numbers(y_column);
+  Json all = Json::array();
+  for (const std::string& label : compareContactLabels(f)) {
+    std::vector<double> xs, ys;
+    for (std::size_t r = 0; r < model.size() && r < name.size() && r < x.size() && r < y.size();
+         ++r)
+      if (model[r] == label && name[r] == curve) {
+        xs.push_back(x[r] * x_scale);
+        ys.push_back(y_sign * y[r]);
+      }
+    all.push_back(series(label, xs, ys, "line"));
+  }
+  Json spec = linesSpec(title, axis(x_label), axis(y_label), all);
+  spec["toggle_group"] = "models";
+  return spec;
+}
+
+void compareContactSection(SectionContext& ctx) {
+  const ReportFolder& f = ctx.folder;
+  const std::vector<std::string> labels = compareContactLabels(f);
+  if (labels.empty()) {
+    ctx.missing("The models", "labels");
+    return;
+  }
+  if (f.find("/creep_contact")) {
+    ctx.page.beginSection("Creep curves at one contact", "creep");
+    ctx.page.paragraph(
+        "Every model on the same contact: N = " +
+        formatShort(numberAt(f, "/creep_contact/normal_force_N")) +
+        " N, a = " + formatShort(numberAt(f, "/creep_contact/semi_axes_m/a") * 1e3) +
+        " mm, b = " + formatShort(numberAt(f, "/creep_contact/semi_axes_m/b") * 1e3) +
+        " mm, μ = " + formatShort(numberAt(f, "/creep_contact/friction_coefficient")) +
+        ". Kalker's linear force alone reaches μN at ξ* = " +
+        formatShort(numberAt(f, "/creep_contact/saturation_creepage/longitudinal")) +
+        ", η* = " + formatShort(numberAt(f, "/creep_contact/saturation_creepage/lateral")) +
+        ", φ* = " + formatShort(numberAt(f, "/creep_contact/saturation_creepage/spin_1_per_m")) +
+        " 1/m. The initial slope of a model is written as an effective coefficient on its own "
+        "ellipse, next to Kalker's (ratio 1: the linear theory).");
+    std::vector<std::vector<Cell>> rows;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const std::string p = "/models/" + str(i) + "/creep";
+      rows.push_back({textCell(labels[i]), summaryCell(f, p + "/initial_slope/C11/ratio"),
+                      summaryCell(f, p + "/initial_slope/C22/ratio"),
+                      summaryCell(f, p + "/initial_slope/C23_lateral_force/ratio"),
+                      summaryCell(f, p + "/initial_slope/C23_spin_moment/ratio"),
+                      summaryCell(f, p + "/initial_slope/C33/ratio"),
+                      summaryCell(f, p + "/saturation/longitudinal/full_slip_over_muN"),
+                      summaryCell(f, p + "/saturation/lateral/full_slip_over_muN"),
+                      summaryCell(f, p + "/saturation/combined/full_slip_over_muN"),
+                      summaryCell(f, p + "/spin_peak_lateral_force_over_muN"),
+                      summaryCell(f, p + "/solve_time_us", "µs")});
+    }
+    ctx.page.table({"model", "C11 / Kalker", "C22 / Kalker", "C23 (Fy of φ) / Kalker",
+                    "C23 (Mz of η) / Kalker", "C33 / Kalker", "|F|/μN full slip: ξ", "η",
+                    "combined", "spin: peak |Fy|/μN", "one solution"},
+                   rows,
+                   "Initial slopes against Kalker's coefficients, saturation and cost "
+                   "(creep_table.csv has the coefficients themselves)");
+    std::string why;
+    const std::optional<CsvData> t = f.csv("creep_curves.csv", &why);
+    if (t && t->has("model") && t->has("curve") && t->has("resultant_over_muN")) {
+      ctx.page.beginRow();
+      ctx.page.chart(creepChart(f, *t, "longitudinal", "creepage_longitudinal", 1e3,
+                                "force_longitudinal_over_muN", -1.0, "Longitudinal creepage alone",
+                                "ξ [‰]", "−Fx / μN"),
+                     "small");
+      ctx.page.chart(creepChart(f, *t, "lateral", "creepage_lateral", 1e3, "force_lateral_over_muN",
+                                -1.0, "Lateral creepage alone", "η [‰]", "−Fy / μN"),
+                     "small");
+      ctx.page.endRow();
+      ctx.page.beginRow();
+      ctx.page.chart(
+          creepChart(f, *t, "spin", "creepage_spin_1_per_m", 1.0, "force_lateral_over_muN", -1.0,
+                     "Spin alone: lateral force", "φ [1/m]", "−Fy / μN"),
+          "small");
+      ctx.page.chart(creepChart(f, *t, "combined", "path_position", 1.0, "resultant_over_muN", 1.0,
+                                "Combined path (creepage = s × its end)", "s", "|F| / μN"),
+                     "small");
+      ctx.page.endRow();
+    } else {
+      ctx.page.note("The interactive creep curves are not shown: " +
+                    (t ? std::string("creep_curves.csv lacks its columns") : why) + ".");
+    }
+    ctx.figure("creep_curves", "Creep curves of every model (gnuplot)");
+    ctx.figure("solve_cost", "Wall time of one contact solution per model");
+    ctx.page.endSection();
+  }
+  if (f.find("/frf")) {
+    ctx.page.beginSection("Wear FRF and growing orders per model", "frf");
+    std::vector<std::vector<Cell>> rows;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const std::string p = "/models/" + str(i) + "/frf";
+      rows.push_back({textCell(labels[i]), summaryCell(f, p + "/boundary_frequencies_Hz", "Hz"),
+                      summaryCell(f, p + "/boundary_orders"), summaryCell(f, p + "/growing_orders"),
+                      summaryCell(f, p + "/dominant_order"), summaryCell(f, p + "/max_amplitude"),
+                      summaryCell(f, p + "/mean_wear_depth_m", "m"), summaryCell(f, p + "/stable"),
+                      summaryCell(f, p + "/critical_speed_kmh", "km/h")});
+    }
+    ctx.page.table(
+        {"model", "boundary frequencies", "boundary orders", "growing orders", "dominant order",
+         "largest |H|", "mean wear per passage", "stable running state", "linear critical speed"},
+        rows, "Per model at " + formatShort(numberAt(f, "/speed_kmh")) + " km/h");
+    const std::vector<double> freq = numbersAt(f, "/frf/frequency_Hz"),
+                              order = numbersAt(f, "/frf/order");
+    Json tendency = Json::array(), amplitude = Json::array();
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      Json s = series(labels[i], freq, numbersAt(f, "/frf/tendency/" + str(i)));
+      s["extra"] = {{"order", order}};
+      tendency.push_back(s);
+      amplitude.push_back(series(labels[i], freq, numbersAt(f, "/frf/amplitude/" + str(i))));
+    }
+    Json spec =
+        linesSpec("Evolution tendency per model, each normalised (> 0: the order grows)",
+                  axis("frequency [Hz]"),
+                  {{"label", "tendency"}, {"min", -1}, {"max", 1}, {"interval", 0.5}}, tendency);
+    spec["y_zero_line"] = true;
+    spec["toggle_group"] = "models";
+    spec["tooltip"] = Json::array({{{"label", "frequency"}, {"from", "x"}, {"unit", "Hz"}},
+                                   {{"label", "order"}, {"from", "order"}},
+                                   {{"label", "tendency"}, {"from", "y"}}});
+    ctx.page.chart(spec);
+    Json a = linesSpec("|H|: m of wear per passage per m of excitation", axis("frequency [Hz]"),
+                       axis("|H| [-]", true), amplitude);
+    a["toggle_group"] = "models";
+    ctx.page.chart(a, "small");
+    ctx.figure("tendency_overlay", "Tendency per model, the dominant order labelled (gnuplot)");
+    ctx.figure("frf_overlay", "FRF per model (gnuplot)");
+    ctx.page.endSection();
+  }
+  if (f.find("/evolution")) {
+    ctx.page.beginSection("Evolution per model", "evolution");
+    std::vector<std::vector<Cell>> rows;
+    std::string links;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const std::string p = "/evolution/models/" + str(i);
+      rows.push_back({textCell(labels[i]), summaryCell(f, p + "/status"),
+                      summaryCell(f, p + "/iterations_done"), summaryCell(f, p + "/growing_orders"),
+                      summaryCell(f, p + "/largest_order_at_end"),
+                      summaryCell(f, p + "/fastest_growing_order")});
+      if (const Json* d = f.find(p + "/folder"); d && d->is_string())
+        links += "<li><a href=\"" + escapeHtml(d->get<std::string>()) + "/index.html\">" +
+                 escapeHtml(labels[i]) + "</a></li>";
+    }
+    ctx.page.table({"model", "status", "iterations", "orders that grew (left wheel)",
+                    "largest order at the end", "fastest-growing order"},
+                   rows);
+    const std::vector<double> orders = numbersAt(f, "/evolution/orders");
+    Json levels = Json::array();
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      levels.push_back(
+          series(labels[i], orders,
+                 numbersAt(f, "/evolution/models/" + str(i) + "/left_level_change_dB")));
+    Json spec = linesSpec("Change of the level per order over the run, left wheel (> 0: grew)",
+                          axis("order"), axis("level change [dB]"), levels);
+    spec["y_zero_line"] = true;
+    spec["toggle_group"] = "models";
+    ctx.page.chart(spec);
+    ctx.figure("evolution_levels", "Levels after the last iteration per model (gnuplot)");
+    if (!links.empty())
+      ctx.page.html("<p>Each model's evolution is a results folder of its own:</p><ul>" + links +
+                    "</ul>");
+    ctx.page.endSection();
+  }
+}
+
+void compareContactOverlay(const std::vector<ComparedRun>& runs, ReportPage& page) {
+  page.beginSection("Tendency per model, overlaid", "overlay");
+  Json all = Json::array();
+  for (const ComparedRun& r : runs) {
+    const std::vector<std::string> labels = compareContactLabels(*r.folder);
+    const std::vector<double> freq = numbersAt(*r.folder, "/frf/frequency_Hz");
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      all.push_back(series(r.label + ": " + labels[i], freq,
+                           numbersAt(*r.folder, "/frf/tendency/" + str(i))));
+  }
+  Json spec = linesSpec("Evolution tendency (each normalised to its own peak)",
+                        axis("frequency [Hz]"), axis("tendency"), all);
+  spec["y_zero_line"] = true;
+  page.chart(spec);
   page.endSection();
 }
 
@@ -1083,7 +1564,12 @@ const std::vector<TypeReport>& typeReports() {
       {"profile_check", &profileCheckSection, &profileCheckKeyNumbers, &profileCheckOverlay},
       {"convergence", &convergenceSection, &convergenceKeyNumbers, &convergenceOverlay},
       {"linearity", &linearitySection, &linearityKeyNumbers, nullptr},
-      {"contact_phase", &contactPhaseSection, &contactPhaseKeyNumbers, &contactPhaseOverlay}};
+      {"contact_phase", &contactPhaseSection, &contactPhaseKeyNumbers, &contactPhaseOverlay},
+      {"wear_map", &wearMapSection, &wearMapKeyNumbers, nullptr},
+      {"modes", &modesSection, &modesKeyNumbers, nullptr},
+      {"track_tendency", &trackTendencySection, &trackTendencyKeyNumbers, nullptr},
+      {"compare_contact", &compareContactSection, &compareContactKeyNumbers,
+       &compareContactOverlay}};
   return types;
 }
 

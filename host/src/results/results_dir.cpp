@@ -1,10 +1,13 @@
 #include "results/results_dir.h"
 
+#include <charconv>
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -64,8 +67,11 @@ std::string CsvTable::render(const char* sep, bool comment_header) const {
       if (c.is_text) {
         out += i < c.text.size() ? c.text[i] : "";
       } else if (i < c.numbers.size()) {
-        std::snprintf(buf, sizeof buf, "%.10g", c.numbers[i]);
-        out += buf;
+        // As printf's %.10g (the standard defines to_chars with a precision so), without
+        // printf's locale and format parsing: a quarter of a short run went there.
+        const auto r = std::to_chars(buf, buf + sizeof buf, c.numbers[i],
+                                     std::chars_format::general, 10);
+        out.append(buf, r.ptr);
       } else {
         out += comment_header ? "NaN" : "";
       }
@@ -183,6 +189,19 @@ ResultsDir::ResultsDir(fs::path root, Earlier earlier) : root_(std::move(root)) 
   }
 }
 
+ResultsDir::ResultsDir(const ResultsDir& parent, const std::string& subfolder)
+    : root_(parent.root_ / subfolder),
+      parent_(&parent),
+      prefix_(fs::path(subfolder).lexically_normal().generic_string()) {
+  if (!isSafeRelative(fs::path(prefix_)))
+    throw std::invalid_argument("a results subfolder must stay inside its parent: " + subfolder);
+  std::error_code ec;
+  fs::create_directories(root_ / "figures", ec);
+  if (ec)
+    throw RunError("cannot create the results subfolder " + root_.string() + ": " + ec.message());
+  removeStaleTemporaries();
+}
+
 ResultsDir::~ResultsDir() {
   // Closing the descriptor releases the lock; the lock file stays (removing it would
   // let a run that opened it just before lock a file no longer in the folder).
@@ -256,6 +275,10 @@ void ResultsDir::removeEarlierRun() {
 void ResultsDir::recordFile(const std::string& relative) const {
   const fs::path rel = fs::path(relative).lexically_normal();
   if (isTemporaryName(rel.filename().string()) || rel == kManifestName) return;
+  if (parent_) {
+    parent_->recordFile(prefix_ + "/" + rel.generic_string());
+    return;
+  }
   const std::lock_guard<std::mutex> guard(manifest_mutex_);
   if (!manifest_.insert(rel.generic_string()).second) return;
   // Before the file itself: a run killed between the two leaves a name without a file,

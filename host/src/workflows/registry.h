@@ -10,10 +10,14 @@ ExperimentType simulateExperiment();
 ExperimentType evolutionExperiment();
 ExperimentType excitationSampleExperiment();
 ExperimentType compareWearExperiment();
+ExperimentType compareContactExperiment();
 ExperimentType profileCheckExperiment();
 ExperimentType wearFrfExperiment();
 ExperimentType convergenceExperiment();
 ExperimentType linearityExperiment();
 ExperimentType contactPhaseExperiment();
+ExperimentType wearMapExperiment();
+ExperimentType modesExperiment();
+ExperimentType trackTendencyExperiment();
 
 }  // namespace polywear

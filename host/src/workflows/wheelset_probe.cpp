@@ -47,6 +47,8 @@ double valueOf(ProbeQuantity q, const model::ContactRecord& r, WearEvaluator& we
       return r.output.force_lateral_N;
     case ProbeQuantity::ContactPointShift:
       return r.contact_point_shift_m;
+    case ProbeQuantity::RailLateral:
+      return r.rail_lateral_m;
   }
   return 0.0;
 }
@@ -84,6 +86,8 @@ ProbeQuantityInfo probeQuantityInfo(ProbeQuantity q) {
       return {"creep_force_lateral", "N", "lateral creep force Fy"};
     case ProbeQuantity::ContactPointShift:
       return {"contact_point_shift", "m", "contact point ahead of the axle"};
+    case ProbeQuantity::RailLateral:
+      return {"rail_lateral", "m", "lateral rail position at the contact"};
   }
   return {"", "", ""};
 }
@@ -105,7 +109,7 @@ ProbeOutput runWheelsetProbe(const SimulationCase& c0, const PluginHost& host,
       excitationSetup(c, 0, o.segment, x_start - 1.0, x_start + V * t_end_nominal * 1.1 + 2.0);
   if (o.prepared_length_m > 0.0) {
     ExcitationSetup whole = stretch;
-    whole.track_start_m = x_track0 - 1.0;
+    whole.track_start_m = x_track0 - 1.0 - trackNeededBehind_m(c);
     whole.track_end_m = std::max(x_track0 + o.prepared_length_m, stretch.track_end_m);
     set.prepare(whole);
   } else {

@@ -16,3 +16,9 @@ target_compile_definitions(test_kinematics PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CU
 # The declarations of the model file, the integrator and the shared experiment sections
 # against what reaches the structs (the contact table of the reference profiles: ~1 s).
 polywear_test(test_model_configuration LABELS unit SOURCES test_model_configuration.cpp)
+
+# The modes of the running system against the two-mass system and a hand-calculated
+# bounce on the primary suspension (linearisations only: seconds).
+polywear_test(test_running_modes LABELS verification SOURCES test_running_modes.cpp)
+add_dependencies(test_running_modes model_fixture_contact)
+target_compile_definitions(test_running_modes PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")

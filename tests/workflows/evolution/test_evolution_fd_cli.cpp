@@ -1,0 +1,144 @@
+// evolution.method = frequency_domain through the command line: its configuration keys
+// are checked like every other key (exit 2, JSON path, allowed values), and a short run
+// writes the time-domain outputs plus the method's own. Regression guards; the method's
+// arithmetic is verified in test_evolution_fd_unit, its agreement with the time-domain
+// loop in test_evolution_methods.
+#include <gtest/gtest.h>
+
+#include "core/json_io.h"
+#include "support/test_support.h"
+
+namespace polywear {
+namespace {
+namespace fs = std::filesystem;
+
+const char* kShort = R"({
+  "type": "evolution",
+  "speed_kmh": 70,
+  "excitations": [{"plugin": "oor", "params": {"wheel": "both", "source": "file", "file": "oor/measured_like.csv"}},
+                  {"plugin": "rail_harmonic", "params": {"waves_per_circumference": 13, "amplitude_um": 2, "component": "vertical", "rail": "left"}}],
+  "evolution": {"iterations": 3, "revolutions": 1, "points_per_revolution": 1024, "amplification": 1e6,
+                "max_order": 20, "settling_revolutions": 0.5, "method": "frequency_domain",
+                "frequency_domain": {"refresh_factor": 1.05, "probe_settling_revolutions": 0.5}}
+})";
+
+test::CommandResult runShort(const fs::path& dir, const std::vector<std::string>& sets) {
+  test::writeFile(dir / "short.json", kShort);
+  std::vector<std::string> args = {"run", (dir / "short.json").string(), "--out",
+                                   (dir / "out").string(), "--quiet"};
+  for (const std::string& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  return test::runPolywear(args, {{"POLYWEAR_MODELS_DIR", test::modelsDir().string()}});
+}
+
+TEST(EvolutionFrequencyDomain, BadKeysExitWithStatus2AndTheirPaths) {
+  test::TempDir dir("evo_fd_bad");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"evolution.method=spectral", "/evolution/method"},
+      {"evolution.frequency_domain.refresh_factor=1", "/evolution/frequency_domain/refresh_factor"},
+      {"evolution.frequency_domain.min_probe_amplitude_um=0",
+       "/evolution/frequency_domain/min_probe_amplitude_um"},
+      {"evolution.frequency_domain.probe_revolutions=0",
+       "/evolution/frequency_domain/probe_revolutions"},
+      {"evolution.frequency_domain.track_wear=sometimes",
+       "/evolution/frequency_domain/track_wear"}};
+  for (const auto& [set, path] : cases) {
+    const auto r = runShort(dir.path(), {set});
+    EXPECT_EQ(r.exit_status, 2) << set << "\n" << r.err;
+    EXPECT_NE(r.err.find(path), std::string::npos) << set << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "summary.json")) << set << ": something was written";
+  }
+  // The allowed values are named.
+  const auto r = runShort(dir.path(), {"evolution.method=spectral"});
+  for (const char* v : {"time_domain", "frequency_domain", "compare_methods"})
+    EXPECT_NE(r.err.find(v), std::string::npos) << r.err;
+}
+
+TEST(EvolutionFrequencyDomain, ShortRunWritesTheOutputsOfTheLoopAndItsOwn) {
+  test::TempDir dir("evo_fd_run");
+  const auto r = runShort(dir.path(), {});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const fs::path out = dir / "out";
+  const Json s = readJsonFile(out / "summary.json");
+  EXPECT_EQ(s["method"], "frequency_domain");
+  EXPECT_EQ(s["status"], "done");
+  EXPECT_EQ(s["iterations_done"], 3);
+  ASSERT_EQ(s["left"]["level_dB"].size(), 4u);
+  EXPECT_EQ(s["left"]["level_dB"][3].size(), 20u);
+  // H is derived in iteration 1; with a refresh factor of 1.05 the measured-like OOR's
+  // orders move far enough in one update to derive it again.
+  ASSERT_TRUE(s["refreshed_iterations"].is_array());
+  ASSERT_GE(s["refreshed_iterations"].size(), 2u);
+  EXPECT_EQ(s["refreshed_iterations"][0], 1);
+  for (const char* f :
+       {"oor_vs_angle.csv", "oor_orders.csv", "wear_vs_angle.csv", "wear_transfer.csv",
+        "figures/roughness_levels.png", "figures/oor_polar.png", "figures/wear_per_iteration.png",
+        "checkpoint/iteration_00003.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const Json cp = readJsonFile(out / "checkpoint" / "iteration_00003.json");
+  ASSERT_TRUE(cp.contains("frequency_domain"));
+  EXPECT_EQ(cp["frequency_domain"]["transfer"]["left_right"]["real"].size(), 20u);
+  // The track (a rail harmonic on the left rail only) wears order 13 of the round wheels.
+  const Json& e = cp["frequency_domain"]["track_wear_m"];
+  const double l13 =
+      std::hypot(e["left"]["real"][12].get<double>(), e["left"]["imag"][12].get<double>());
+  const double l12 =
+      std::hypot(e["left"]["real"][11].get<double>(), e["left"]["imag"][11].get<double>());
+  EXPECT_GT(l13, 10.0 * l12);
+}
+
+TEST(EvolutionFrequencyDomain, ResumeFromACheckpointEndsBitForBitAndIndependentOfJobs) {
+  // The transfer and the track wear come back from the checkpoint of iteration 1: with
+  // the default refresh factor and track_wear = first_iteration iterations 2 and 3 use
+  // them without a new simulation.
+  test::TempDir dir("evo_fd_resume");
+  const std::vector<std::string> sets = {"evolution.frequency_domain.refresh_factor=3",
+                                         "evolution.frequency_domain.track_wear=first_iteration"};
+  test::writeFile(dir / "short.json", kShort);
+  auto args = [&](const std::string& out, const std::string& jobs) {
+    std::vector<std::string> a = {
+        "run", (dir / "short.json").string(), "--out", out, "--quiet", "--jobs", jobs};
+    for (const std::string& s : sets) {
+      a.push_back("--set");
+      a.push_back(s);
+    }
+    return a;
+  };
+  const std::map<std::string, std::string> env = {
+      {"POLYWEAR_MODELS_DIR", test::modelsDir().string()}};
+  const fs::path full = dir / "full", part = dir / "part";
+  ASSERT_EQ(test::runPolywear(args(full.string(), "1"), env).exit_status, 0);
+  const Json sf = readJsonFile(full / "summary.json");
+  ASSERT_EQ(sf["refreshed_iterations"], Json::array({1})) << "a refresh would hide the restore";
+  fs::copy(full, part, fs::copy_options::recursive);
+  // What iterations 2 and 3 wrote is gone, so the files compared below are written anew.
+  for (const char* f :
+       {"checkpoint/iteration_00002.json", "checkpoint/iteration_00003.json", "oor_vs_angle.csv",
+        "oor_orders.csv", "wear_vs_angle.csv", "wear_transfer.csv", "summary.json"})
+    fs::remove(part / f);
+  auto a = args(part.string(), "2");
+  a.push_back("--resume");
+  const auto r = test::runPolywear(a, env);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  for (const char* f : {"oor_vs_angle.csv", "oor_orders.csv", "wear_vs_angle.csv",
+                        "wear_transfer.csv", "checkpoint/iteration_00003.json"}) {
+    std::string x = test::readFile(full / f), y = test::readFile(part / f);
+    if (std::string(f).rfind("checkpoint", 0) == 0) {
+      Json jx = Json::parse(x), jy = Json::parse(y);
+      jx.erase("wall_s");
+      jy.erase("wall_s");
+      EXPECT_EQ(jx, jy) << f;
+    } else {
+      EXPECT_EQ(x, y) << f << " differs";
+    }
+  }
+  Json sp = readJsonFile(part / "summary.json"), sf2 = sf;
+  sp.erase("wall_time_s");
+  sf2.erase("wall_time_s");
+  EXPECT_EQ(sf2, sp);
+}
+
+}  // namespace
+}  // namespace polywear
