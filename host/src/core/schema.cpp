@@ -179,6 +179,36 @@ void validateObject(const Json& schema, Json& v, const std::string& path, Diagno
 
 }  // namespace
 
+void fillSchemaDefaults(const Json& schema, Json& v) {
+  if (v.is_array() && schema.contains("items")) {
+    for (Json& e : v) fillSchemaDefaults(schema["items"], e);
+    return;
+  }
+  if (!v.is_object() || !schema.contains("properties")) return;
+  std::set<std::string> required;
+  if (schema.contains("required"))
+    for (const Json& r : schema["required"]) required.insert(r.get<std::string>());
+  for (const auto& [k, sub] : schema["properties"].items()) {
+    if (v.contains(k)) {
+      fillSchemaDefaults(sub, v[k]);
+      continue;
+    }
+    if (required.count(k)) continue;
+    if (sub.contains("default")) {
+      v[k] = sub["default"];
+      fillSchemaDefaults(sub, v[k]);
+      continue;
+    }
+    const auto types = typesOf(sub);
+    if (types.size() == 1 && types[0] == "object" && !sub.value("x-optional", false) &&
+        !sub.contains("x-plugin") && !hasRequiredAnywhere(sub)) {
+      Json value = Json::object();
+      fillSchemaDefaults(sub, value);
+      v[k] = value;
+    }
+  }
+}
+
 void validateSchema(const Json& schema, Json& v, const std::string& path, Diagnostics& diag,
                     const SchemaContext& ctx) {
   if (schema.contains("x-removed")) {

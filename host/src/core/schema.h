@@ -47,6 +47,11 @@ struct SchemaContext {
 void validateSchema(const Json& schema, Json& value, const std::string& path, Diagnostics& diag,
                     const SchemaContext& ctx);
 
+/** Fills in the defaults of `schema` that `value` leaves out, as validateSchema does,
+without checking anything: what the plug-in host hands a plug-in it creates, so that a
+plug-in reads its parameters without defaults of its own. **/
+void fillSchemaDefaults(const Json& schema, Json& value);
+
 /** Resolves a relative file path against ctx.search_dirs; empty if not found. **/
 std::filesystem::path resolveInputFile(const std::string& name, const SchemaContext& ctx);
 

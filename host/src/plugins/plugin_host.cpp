@@ -204,7 +204,10 @@ void PluginHost::validateSection(PluginKind kind, Json& section, const std::stri
 void* PluginHost::create(PluginKind kind, const Json& section, const PluginInfo*& info) const {
   const std::string name = section.at("plugin").get<std::string>();
   info = &require(kind, name, "plugin");
-  const std::string params = section.contains("params") ? section["params"].dump() : "{}";
+  // A plug-in reads its parameters with their defaults filled in (plugin_support.h).
+  Json given = section.contains("params") ? section["params"] : Json::object();
+  fillSchemaDefaults(info->schema, given);
+  const std::string params = given.dump();
   char error[2048] = {0};
   void* object = info->descriptor->create(params.c_str(), error, sizeof error);
   if (object == nullptr)

@@ -13,6 +13,7 @@ models to differ mainly in the coefficient. **/
 #include "results/plots.h"
 #include "workflows/experiment.h"
 #include "workflows/registry.h"
+#include "workflows/revolutions.h"
 #include "workflows/simulation_case.h"
 #include "workflows/wear_evaluator.h"
 
@@ -125,37 +126,32 @@ void run(RunContext& ctx) {
   for (std::uint32_t w = 0; w < 2; ++w) system->setWheelOor(w, model::PeriodicGrid(wheels[w]));
 
   std::vector<std::unique_ptr<WearEvaluator>> eval[2];
-  std::vector<std::unique_ptr<analysis::AngleAccumulator>> acc[2];
   std::vector<double> index_sum(K, 0.0);
   long long samples = 0;
-  const double window = 2 * kPi * settle;
   for (int w = 0; w < 2; ++w)
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < K; ++k)
       eval[w].push_back(std::make_unique<WearEvaluator>(ctx.plugins, models[k], c.contact));
-      acc[w].push_back(std::make_unique<analysis::AngleAccumulator>(M, window, revolutions));
-    }
 
-  model::Simulation sim(*system, c.integrator);
-  sim.initialize(system->initialState());
-  const double omega = system->nominalSpinRate();
-  double t_target = (settle + revolutions) * 2 * kPi / omega;
+  // One channel per wear model.
+  RevolutionWindow window;
+  window.settling_revolutions = settle;
+  window.revolutions = revolutions;
+  window.points_per_revolution = M;
+  window.channels = K;
   ctx.progress.start("compare_wear", settle + revolutions);
-  for (int guard = 0; guard < 1000 && !acc[0][0]->complete(); ++guard) {
-    sim.advanceTo(t_target, [&](const model::StepRecord& r, const SimTK::State&) {
-      const double theta = r.contact[0].wheel_angle_rad;
-      ctx.progress.update(theta / (2 * kPi),
-                          "revolution " + formatNumber(std::floor(theta / (2 * kPi) * 10) / 10));
-      if (theta < window - 0.1) return;
-      for (int w = 0; w < 2; ++w)
+  const RevolutionGrids grids = runRevolutions(
+      *system, c.integrator, window,
+      [&](std::uint32_t w, const model::ContactRecord& rec, double* v) {
         for (std::size_t k = 0; k < K; ++k) {
-          const WearOutput out = eval[w][k]->evaluate(r.contact[static_cast<std::size_t>(w)]);
-          acc[w][k]->add(theta, out.depth_m);
+          const WearOutput out = eval[w][k]->evaluate(rec);
+          v[k] = out.depth_m;
           if (w == 0) index_sum[k] += out.index_N_per_m2;
         }
-      ++samples;
-    });
-    t_target += 0.05 * 2 * kPi / omega;
-  }
+        if (w == 0) ++samples;
+      },
+      [&](double done) {
+        ctx.progress.update(done, "revolution " + formatNumber(std::floor(done * 10) / 10));
+      });
   ctx.progress.finish();
 
   const char* wheel_names[2] = {"left", "right"};
@@ -170,7 +166,7 @@ void run(RunContext& ctx) {
   for (int w = 0; w < 2; ++w) {
     std::vector<std::vector<double>> fluct(K);
     for (std::size_t k = 0; k < K; ++k) {
-      const std::vector<double> avg = acc[w][k]->average();
+      const std::vector<double> avg = grids.average(static_cast<std::uint32_t>(w), k);
       fluct[k] = analysis::calcTruncatedSeries(avg, max_order, false);
       const double r = rms(fluct[k]);
       std::vector<double> norm(M, 0.0);

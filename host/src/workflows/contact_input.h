@@ -1,7 +1,7 @@
 /** @file
 The plug-in input of one contact case: material, speed, normal load, shape (curvatures,
 semi-axes, or profiles at a lateral shift) and creepages, from a validated case with the
-keys of `polywear contact` (cli/contact_command.cpp). Shared by that command and by the
+keys of `polywear contact` (workflows/contact_case.h). Shared by that command and by the
 experiments that solve single contacts (compare_contact). **/
 #pragma once
 

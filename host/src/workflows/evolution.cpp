@@ -35,6 +35,7 @@ too far from the amplitude it was derived at. **/
 #include "results/plots.h"
 #include "results/report.h"
 #include "workflows/registry.h"
+#include "workflows/revolutions.h"
 #include "workflows/simulation_case.h"
 #include "workflows/wear_evaluator.h"
 #include "workflows/wear_inputs.h"
@@ -486,7 +487,7 @@ struct Segment {
   std::shared_ptr<const model::TrackInputs> inputs;
   std::unique_ptr<model::WheelsetSystem> system;
   std::unique_ptr<WearEvaluator> wear[2];
-  std::unique_ptr<analysis::AngleAccumulator> acc[2];
+  RevolutionGrids grids;
   std::atomic<double> progress{
       0.0};  ///< revolutions done (settling included), read by the reporter
 };
@@ -670,30 +671,18 @@ void run(RunContext& ctx) {
     // Each segment starts where a continuous run would have the wheel: θ ≈ (x − x0)/r0.
     auto runSegment = [&](std::size_t si) {
       Segment& g = segs[si];
-      const double theta0 = std::fmod((g.system->run().track_start_m - x0) / r0, 2 * kPi);
-      const double window_start = theta0 + 2 * kPi * settle;
-      for (int w = 0; w < 2; ++w)
-        g.acc[w] = std::make_unique<analysis::AngleAccumulator>(M, window_start, g.revolutions);
-      model::Simulation sim(*g.system, c.integrator);
-      sim.initialize(g.system->initialState(0.0, theta0));
-      const double omega = g.system->nominalSpinRate();
-      double t_target = (settle + g.revolutions) * 2 * kPi / omega;
-      for (int guard = 0; guard < 1000 && !(g.acc[0]->complete() && g.acc[1]->complete());
-           ++guard) {
-        sim.advanceTo(t_target, [&](const model::StepRecord& r, const SimTK::State&) {
-          const double theta = r.contact[0].wheel_angle_rad;
-          for (int w = 0; w < 2; ++w) {
-            if (theta < window_start - 0.1) continue;  // settling: no wear needed
-            g.acc[w]->add(theta,
-                          g.wear[w]->evaluate(r.contact[static_cast<std::size_t>(w)]).depth_m);
-          }
-          g.progress = (theta - theta0) / (2 * kPi);
-        });
-        t_target += 0.05 * 2 * kPi / omega;  // the last samples past the window's end
-      }
-      if (!(g.acc[0]->complete() && g.acc[1]->complete()))
-        throw RunError("iteration " + std::to_string(i) +
-                       ": the wheel did not turn through its revolutions");
+      RevolutionWindow window;
+      window.start_angle_rad = std::fmod((g.system->run().track_start_m - x0) / r0, 2 * kPi);
+      window.settling_revolutions = settle;
+      window.revolutions = g.revolutions;
+      window.points_per_revolution = M;
+      window.what = "iteration " + std::to_string(i);
+      g.grids = runRevolutions(
+          *g.system, c.integrator, window,
+          [&](std::uint32_t w, const model::ContactRecord& rec, double* v) {
+            v[0] = g.wear[w]->evaluate(rec).depth_m;
+          },
+          [&](double done) { g.progress = done; });
     };
     // Progress of all segments, reported from a thread of its own; joined on every way out.
     struct Reporter {
@@ -719,7 +708,7 @@ void run(RunContext& ctx) {
     WheelGrids wear;
     for (int w = 0; w < 2; ++w) {
       analysis::AngleAccumulator total(M, 0.0, 0.0);
-      for (const Segment& g : segs) total.merge(*g.acc[w]);  // fixed order: independent of --jobs
+      for (const Segment& g : segs) total.merge(g.grids.window[w][0]);  // fixed order: any --jobs
       wear[w] = total.average();
     }
     return wear;

@@ -7,6 +7,7 @@
 #include "analysis/angle_grid.h"
 #include "core/schema.h"
 #include "model/simulation.h"
+#include "workflows/revolutions.h"
 #include "workflows/sweep.h"
 #include "workflows/wear_evaluator.h"
 
@@ -122,63 +123,40 @@ ProbeOutput runWheelsetProbe(const SimulationCase& c0, const PluginHost& host,
 
   const double theta0 = std::fmod((x_start - x_track0) / r0, 2.0 * kPi);
   const double omega = system->nominalSpinRate();
-  const double window_start = theta0 + omega * o.settling_s;
+  const double settling_revolutions = omega * o.settling_s / (2.0 * kPi);
   const std::size_t nq = o.quantities.size();
-  std::array<std::vector<analysis::AngleAccumulator>, 2> acc, per_rev;
   std::array<std::unique_ptr<WearEvaluator>, 2> wear;
-  for (int w = 0; w < 2; ++w) {
-    for (std::size_t q = 0; q < nq; ++q) acc[w].emplace_back(o.points, window_start, o.revolutions);
-    if (o.per_revolution)
-      for (int k = 0; k < o.revolutions; ++k)
-        per_rev[w].emplace_back(o.points, window_start + 2.0 * kPi * k, 1.0);
+  for (int w = 0; w < 2; ++w)
     wear[w] = std::make_unique<WearEvaluator>(host, wear_section, c.contact);
-  }
-  auto complete = [&] {
-    for (int w = 0; w < 2; ++w)
-      if (!acc[w].front().complete()) return false;
-    return true;
-  };
 
-  model::Simulation sim(*system, c.integrator);
-  sim.initialize(system->initialState(0.0, theta0));
-  double t_target = o.settling_s + o.revolutions * 2.0 * kPi / omega;
-  std::vector<double> values(nq);
-  for (int guard = 0; guard < 1000 && !complete(); ++guard) {
-    sim.advanceTo(t_target, [&](const model::StepRecord& r, const SimTK::State&) {
-      const double theta = r.contact[0].wheel_angle_rad;
-      if (done) *done = (theta - theta0 - omega * o.settling_s) / (2.0 * kPi);
-      if (theta < window_start - 0.1) return;  // settling
-      for (int w = 0; w < 2; ++w) {
-        const model::ContactRecord& rec = r.contact[static_cast<std::size_t>(w)];
-        double wear_depth = 0.0;
-        bool have_wear = false;
-        for (std::size_t q = 0; q < nq; ++q) {
-          if (o.quantities[q] == ProbeQuantity::Wear) {
-            wear_depth = valueOf(ProbeQuantity::Wear, rec, *wear[w]);
-            have_wear = true;
-            values[q] = wear_depth;
-          } else {
-            values[q] = valueOf(o.quantities[q], rec, *wear[w]);
-          }
-          acc[w][q].add(theta, values[q]);
-        }
-        if (o.per_revolution) {
-          if (!have_wear) wear_depth = valueOf(ProbeQuantity::Wear, rec, *wear[w]);
-          for (analysis::AngleAccumulator& a : per_rev[w])
-            if (!a.complete() &&
-                theta > a.filledTo() - 8.0 * 2.0 * kPi / static_cast<double>(o.points) - 1.0)
-              a.add(theta, wear_depth);
-        }
-      }
-    });
-    t_target += 0.05 * 2.0 * kPi / omega;
+  // One channel per quantity; revolution by revolution the wear, a channel of its own
+  // when it is not among the quantities.
+  RevolutionWindow window;
+  window.start_angle_rad = theta0;
+  window.settling_revolutions = settling_revolutions;
+  window.revolutions = o.revolutions;
+  window.points_per_revolution = o.points;
+  window.channels = nq;
+  if (o.per_revolution) {
+    std::size_t q = 0;
+    while (q < nq && o.quantities[q] != ProbeQuantity::Wear) ++q;
+    if (q == nq) window.channels = nq + 1;
+    window.per_revolution_channel = static_cast<int>(q);
   }
-  if (!complete()) throw RunError("the wheel did not turn through its revolutions");
+  const RevolutionGrids grids = runRevolutions(
+      *system, c.integrator, window,
+      [&](std::uint32_t w, const model::ContactRecord& rec, double* v) {
+        for (std::size_t q = 0; q < nq; ++q) v[q] = valueOf(o.quantities[q], rec, *wear[w]);
+        if (window.channels > nq) v[nq] = valueOf(ProbeQuantity::Wear, rec, *wear[w]);
+      },
+      [&](double turned) {
+        if (done) *done = turned - settling_revolutions;
+      });
   ProbeOutput out;
-  out.steps = sim.stepsTaken();
-  for (int w = 0; w < 2; ++w) {
-    for (std::size_t q = 0; q < nq; ++q) out.grids[w].push_back(acc[w][q].average());
-    for (const analysis::AngleAccumulator& a : per_rev[w])
+  out.steps = grids.steps;
+  for (std::uint32_t w = 0; w < 2; ++w) {
+    for (std::size_t q = 0; q < nq; ++q) out.grids[w].push_back(grids.average(w, q));
+    for (const analysis::AngleAccumulator& a : grids.per_revolution[w])
       out.wear_per_revolution[w].push_back(a.average());
   }
   return out;

@@ -26,9 +26,9 @@ constexpr const char* kSchema = R"json({
 class HertzFastsim {
  public:
   explicit HertzFastsim(const nlohmann::json& params) {
-    options_.nx = params.value("nx", 20u);
-    options_.ny = params.value("ny", 20u);
-    options_.pressure = params.value("pressure", std::string("grid")) == "continuous"
+    options_.nx = params.at("nx").get<unsigned>();
+    options_.ny = params.at("ny").get<unsigned>();
+    options_.pressure = params.at("pressure") == "continuous"
                             ? mechanics::FastsimPressure::Continuous
                             : mechanics::FastsimPressure::Grid;
   }

@@ -32,10 +32,10 @@ constexpr const char* kSchema = R"json({
 class HertzPolach {
  public:
   explicit HertzPolach(const nlohmann::json& p)
-      : k_a_(p.value("k_A", 1.0)),
-        k_s_(p.value("k_S", 0.4)),
-        ratio_a_(p.value("friction_ratio_A", 0.4)),
-        decay_b_(p.value("friction_decay_B_s_per_m", 0.6)) {
+      : k_a_(p.at("k_A").get<double>()),
+        k_s_(p.at("k_S").get<double>()),
+        ratio_a_(p.at("friction_ratio_A").get<double>()),
+        decay_b_(p.at("friction_decay_B_s_per_m").get<double>()) {
     if (k_s_ > k_a_) {
       std::ostringstream os;
       os << "k_S must be <= k_A (Polach 2005: k_S <= k_A <= 1), got k_S = " << k_s_

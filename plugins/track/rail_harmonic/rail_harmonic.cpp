@@ -37,7 +37,7 @@ class RailHarmonic : public sdk::ExcitationBase {
  public:
   explicit RailHarmonic(const nlohmann::json& p)
       : wavelength_m_(p.at("wavelength_m").get<double>()),
-        waves_per_circumference_(p.value("waves_per_circumference", 0.0)),
+        waves_per_circumference_(p.at("waves_per_circumference").get<double>()),
         amplitude_m_(p.at("amplitude_um").get<double>() * 1e-6),
         phase_rad_(p.at("phase_deg").get<double>() * kPi / 180.0),
         component_(p.at("component").get<std::string>()) {

@@ -33,6 +33,22 @@ TEST(Schema, FillsDefaultsIncludingNestedSections) {
   EXPECT_EQ(v["nested"]["gain"], 2);
 }
 
+TEST(Schema, FillingDefaultsAloneGivesWhatValidationFills) {
+  // What the plug-in host hands a plug-in: the same defaults, nothing checked (an
+  // out-of-range value stays as it is, for the plug-in to refuse).
+  Json validated = {{"mass_kg", 3562}};
+  ASSERT_TRUE(check(validated).empty());
+  Json filled = {{"mass_kg", 3562}};
+  fillSchemaDefaults(kSchema, filled);
+  EXPECT_EQ(filled, validated);
+  Json bad = {{"iterations", -4}, {"nested", {{"other", 1}}}};
+  fillSchemaDefaults(kSchema, bad);
+  EXPECT_EQ(bad["iterations"], -4);
+  EXPECT_FALSE(bad.contains("mass_kg"));
+  EXPECT_EQ(bad["nested"]["gain"], 2);
+  EXPECT_EQ(bad["nested"]["other"], 1);
+}
+
 TEST(Schema, UnknownKeyNamesTheClosestValidKey) {
   Json v = {{"mass_kg", 1}, {"iteration", 3}};
   const Diagnostics d = check(v);

@@ -78,6 +78,21 @@ TEST(ContactPlugins, AllFourAreFound) {
     EXPECT_NE(host().find(PluginKind::Contact, name), nullptr) << name;
 }
 
+TEST(ContactPlugins, AModelCreatedWithoutParametersGetsItsSchemaDefaults) {
+  // The plug-ins read their parameters without defaults of their own: the host fills in
+  // those of the plug-in's schema, also for a section that was never validated.
+  for (const char* name : kModels) {
+    ContactHandle bare = host().createContact({{"plugin", name}});
+    ContactHandle validated = make(name);
+    ContactInput in = referenceInput();
+    in.creepage.longitudinal = 1e-3;
+    in.creepage.lateral = -5e-4;
+    const ContactOutput a = solve(bare, in), b = solve(validated, in);
+    EXPECT_EQ(a.force_longitudinal_N, b.force_longitudinal_N) << name;
+    EXPECT_EQ(a.force_lateral_N, b.force_lateral_N) << name;
+  }
+}
+
 TEST(ContactPlugins, SharedNormalProblem) {
   ContactInput in = referenceInput();
   const double E = mechanics::youngsModulus(in.material);
