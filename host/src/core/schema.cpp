@@ -84,6 +84,13 @@ bool hasRequiredAnywhere(const Json& schema) {
   return false;
 }
 
+/** A left-out object section that its defaults alone complete: filled in as {}. **/
+bool completableFromDefaults(const Json& sub) {
+  const auto types = typesOf(sub);
+  return types.size() == 1 && types[0] == "object" && !sub.value("x-optional", false) &&
+         !sub.contains("x-plugin") && !hasRequiredAnywhere(sub);
+}
+
 void checkNumber(const Json& schema, const Json& v, const std::string& path, Diagnostics& diag) {
   const double x = v.get<double>();
   const std::string unit = schema.value("unit", "");
@@ -167,9 +174,7 @@ void validateObject(const Json& schema, Json& v, const std::string& path, Diagno
       v[k] = value;
       continue;
     }
-    const auto types = typesOf(sub);
-    if (types.size() == 1 && types[0] == "object" && !sub.value("x-optional", false) &&
-        !sub.contains("x-plugin") && !hasRequiredAnywhere(sub)) {
+    if (completableFromDefaults(sub)) {
       Json value = Json::object();
       validateSchema(sub, value, childPath(path, k), diag, ctx);
       v[k] = value;
@@ -199,9 +204,7 @@ void fillSchemaDefaults(const Json& schema, Json& v) {
       fillSchemaDefaults(sub, v[k]);
       continue;
     }
-    const auto types = typesOf(sub);
-    if (types.size() == 1 && types[0] == "object" && !sub.value("x-optional", false) &&
-        !sub.contains("x-plugin") && !hasRequiredAnywhere(sub)) {
+    if (completableFromDefaults(sub)) {
       Json value = Json::object();
       fillSchemaDefaults(sub, value);
       v[k] = value;

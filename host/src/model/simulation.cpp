@@ -56,14 +56,6 @@ const ParameterTable<IntegratorSettings>& integratorParameters() {
   return table;
 }
 
-Json integratorSchema() {
-  return integratorParameters().schema();
-}
-
-IntegratorSettings integratorSettingsFrom(const Json& j) {
-  return integratorParameters().fill(j);
-}
-
 IntegratorSettings defaultIntegratorSettings() {
   return integratorParameters().defaults();
 }

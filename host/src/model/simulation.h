@@ -29,11 +29,8 @@ struct IntegratorSettings {
 
 /** The declaration of the `integrator` section (core/parameters.h). **/
 const ParameterTable<IntegratorSettings>& integratorParameters();
-/** Schema of the `integrator` section. **/
-Json integratorSchema();
 /** The settings an experiment gets when its `integrator` section is left out. **/
 IntegratorSettings defaultIntegratorSettings();
-IntegratorSettings integratorSettingsFrom(const Json& section);
 
 /** Contact lost at a step while flight phases are not allowed. **/
 class ContactLossError : public RunError {

@@ -79,7 +79,7 @@ Json evolutionSectionSchema() {
 }
 
 Json creepSectionSchema() {
-  return Json::parse(R"json({"type": "object",
+  Json s = Json::parse(R"json({"type": "object",
     "description": "creep curves at one contact: from the model's profiles at a lateral shift (default), from curvatures or from semi-axes",
     "properties": {
       "enabled": {"type": "boolean", "default": true, "description": "compute the creep curves"},
@@ -91,24 +91,6 @@ Json creepSectionSchema() {
                           "description": "with the model's profiles: vertical wheel load (N = load / cos(contact angle)); absent: the model's static wheel load"},
       "normal_force_N": {"type": "number", "exclusiveMinimum": 0, "unit": "N",
                          "description": "with curvatures_1_per_m or semi_axes_m: the normal force"},
-      "curvatures_1_per_m": {
-        "type": "object", "x-optional": true,
-        "description": "principal curvatures at the contact, convex positive, 0 = flat (instead of the model's profiles)",
-        "properties": {
-          "wheel_rolling": {"type": "number", "default": 0, "unit": "1/m", "description": "wheel, rolling direction"},
-          "wheel_transverse": {"type": "number", "default": 0, "unit": "1/m", "description": "wheel, across the tread"},
-          "rail_rolling": {"type": "number", "default": 0, "unit": "1/m", "description": "rail, along the track"},
-          "rail_transverse": {"type": "number", "default": 0, "unit": "1/m", "description": "rail, across the head"}
-        }
-      },
-      "semi_axes_m": {
-        "type": "object", "x-optional": true, "required": ["a", "b"],
-        "description": "the contact ellipse given directly (instead of the model's profiles)",
-        "properties": {
-          "a": {"type": "number", "exclusiveMinimum": 0, "unit": "m", "description": "semi-axis along the rolling direction"},
-          "b": {"type": "number", "exclusiveMinimum": 0, "unit": "m", "description": "lateral semi-axis"}
-        }
-      },
       "points": {"type": "integer", "minimum": 3, "maximum": 10001, "default": 61,
                  "description": "points per creep curve, evenly spaced from zero creepage"},
       "range_factor": {"type": "number", "exclusiveMinimum": 0, "maximum": 1e4, "default": 6,
@@ -125,6 +107,14 @@ Json creepSectionSchema() {
         }
       }
     }})json");
+  Json shape = contactShapeSchemas();
+  shape["curvatures_1_per_m"]["description"] =
+      "principal curvatures at the contact, convex positive, 0 = flat (instead of the model's "
+      "profiles)";
+  shape["semi_axes_m"]["description"] =
+      "the contact ellipse given directly (instead of the model's profiles)";
+  s["properties"].update(shape);
+  return s;
 }
 
 Json schema() {

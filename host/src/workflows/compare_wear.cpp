@@ -6,7 +6,6 @@ correlation between models: METHOD §9 expects the fluctuations to look alike an
 models to differ mainly in the coefficient. **/
 #include <cmath>
 
-#include "analysis/angle_grid.h"
 #include "analysis/fourier.h"
 #include "core/parameters.h"
 #include "core/text.h"
@@ -19,8 +18,6 @@ models to differ mainly in the coefficient. **/
 
 namespace polywear {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /** The `compare_wear` section (its wear models are read as they are). **/
 struct CompareWearSettings {

@@ -54,24 +54,6 @@ Json contactCaseSchema() {
                          "description": "normal force; give this or penetration_m"},
       "penetration_m": {"type": "number", "exclusiveMinimum": 0, "unit": "m",
                         "description": "normal approach of the bodies; give this or normal_force_N (needs curvatures)"},
-      "curvatures_1_per_m": {
-        "type": "object", "x-optional": true,
-        "description": "principal curvatures at the contact, convex positive, 0 = flat; give this or semi_axes_m",
-        "properties": {
-          "wheel_rolling": {"type": "number", "default": 0, "unit": "1/m", "description": "wheel, rolling direction"},
-          "wheel_transverse": {"type": "number", "default": 0, "unit": "1/m", "description": "wheel, across the tread"},
-          "rail_rolling": {"type": "number", "default": 0, "unit": "1/m", "description": "rail, along the track"},
-          "rail_transverse": {"type": "number", "default": 0, "unit": "1/m", "description": "rail, across the head"}
-        }
-      },
-      "semi_axes_m": {
-        "type": "object", "x-optional": true, "required": ["a", "b"],
-        "description": "contact ellipse given directly; give this or curvatures_1_per_m (needs normal_force_N)",
-        "properties": {
-          "a": {"type": "number", "exclusiveMinimum": 0, "unit": "m", "description": "semi-axis along the rolling direction"},
-          "b": {"type": "number", "exclusiveMinimum": 0, "unit": "m", "description": "lateral semi-axis"}
-        }
-      },
       "creepage": {
         "type": "object",
         "description": "creepages of the wheel relative to the rail (Kalker's convention)",
@@ -96,6 +78,13 @@ Json contactCaseSchema() {
       "(with "
       "vertical_load_N and lateral_shift_m)";
   schema["properties"]["profiles"] = profiles;
+  Json shape = contactShapeSchemas();
+  shape["curvatures_1_per_m"]["description"] =
+      "principal curvatures at the contact, convex positive, 0 = flat; give this or "
+      "semi_axes_m";
+  shape["semi_axes_m"]["description"] =
+      "contact ellipse given directly; give this or curvatures_1_per_m (needs normal_force_N)";
+  schema["properties"].update(shape);
   return schema;
 }
 

@@ -6,6 +6,28 @@
 
 namespace polywear {
 
+Json contactShapeSchemas() {
+  return Json::parse(R"json({
+    "curvatures_1_per_m": {
+      "type": "object", "x-optional": true,
+      "description": "principal curvatures at the contact, convex positive, 0 = flat",
+      "properties": {
+        "wheel_rolling": {"type": "number", "default": 0, "unit": "1/m", "description": "wheel, rolling direction"},
+        "wheel_transverse": {"type": "number", "default": 0, "unit": "1/m", "description": "wheel, across the tread"},
+        "rail_rolling": {"type": "number", "default": 0, "unit": "1/m", "description": "rail, along the track"},
+        "rail_transverse": {"type": "number", "default": 0, "unit": "1/m", "description": "rail, across the head"}
+      }
+    },
+    "semi_axes_m": {
+      "type": "object", "x-optional": true, "required": ["a", "b"],
+      "description": "the contact ellipse given directly",
+      "properties": {
+        "a": {"type": "number", "exclusiveMinimum": 0, "unit": "m", "description": "semi-axis along the rolling direction"},
+        "b": {"type": "number", "exclusiveMinimum": 0, "unit": "m", "description": "lateral semi-axis"}
+      }
+    }})json");
+}
+
 ContactInput contactInputOf(const Json& c, geometry::WheelRailContact* found) {
   ContactInput in;
   const Json& m = c["material"];

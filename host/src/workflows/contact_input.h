@@ -11,6 +11,10 @@ experiments that solve single contacts (compare_contact). **/
 
 namespace polywear {
 
+/** The schema properties `curvatures_1_per_m` and `semi_axes_m` of a case that gives the
+shape of the contact directly (each x-optional; the caller sets their descriptions). **/
+Json contactShapeSchemas();
+
 /** The plug-in input of a validated case; with profiles, `found` (if not null) receives
 the contact point the geometry found. **/
 ContactInput contactInputOf(const Json& contact_case, geometry::WheelRailContact* found = nullptr);

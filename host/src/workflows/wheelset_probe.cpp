@@ -6,7 +6,6 @@
 
 #include "analysis/angle_grid.h"
 #include "core/schema.h"
-#include "model/simulation.h"
 #include "workflows/revolutions.h"
 #include "workflows/sweep.h"
 #include "workflows/wear_evaluator.h"

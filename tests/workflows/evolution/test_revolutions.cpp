@@ -2,8 +2,9 @@
 // wheel's angle grid (workflows/revolutions.h), checked against what is known without
 // it: the OOR read at the contact, mapped back onto the angle grid and averaged over the
 // revolutions, is the OOR the wheel was given (the contact's material angle is the
-// angle the OOR is a function of), every grid point is filled once per revolution, and
-// each single revolution gives the same. Verification of the mapping, not of physics.
+// angle the OOR is a function of), to the accuracy of the interpolations; every grid
+// point is filled once per revolution, and each single revolution gives the same.
+// Verification of the mapping, not of physics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,6 +50,16 @@ TEST(Revolutions, TheOorReadAtTheContactMapsBackOntoTheGridItWasGivenOn) {
   none.prepare(setup);
   system->setTrackInputs(none.sampleTrack(setup, c.rail_sample_step_m));
 
+  // Two cubic interpolations stand between the grid given and the grid mapped: the
+  // wheel's OOR between its grid points, and the mapping between the integrator's steps
+  // (shorter than the grid spacing). Each errs by O((n Δθ)⁴) of the amplitude for order
+  // n and grid spacing Δθ = 2π/M: 5e-5 for order 7, 2e-6 for order 3 (measured: 8e-6 and
+  // 6e-7). A sample mapped to the wrong angle errs by n Δθ, ~0.1.
+  auto tolerance = [&](std::uint32_t w) {
+    const double n_dtheta = (w == 0 ? 7.0 : 3.0) * 2 * kPi / static_cast<double>(M);
+    return std::pow(n_dtheta, 4) * amplitude_m;
+  };
+
   RevolutionWindow window;
   window.start_angle_rad = 1.0;  // any angle: the grid is the wheel's, not the run's
   window.settling_revolutions = 0.5;
@@ -72,7 +83,7 @@ TEST(Revolutions, TheOorReadAtTheContactMapsBackOntoTheGridItWasGivenOn) {
     ASSERT_EQ(mapped.size(), M);
     double worst = 0.0;
     for (std::size_t j = 0; j < M; ++j) worst = std::max(worst, std::abs(mapped[j] - oor[w][j]));
-    EXPECT_LT(worst, 1e-3 * amplitude_m) << "wheel " << w;
+    EXPECT_LT(worst, tolerance(w)) << "wheel " << w;
     for (std::size_t j = 0; j < M; ++j) {
       EXPECT_EQ(g.window[w][0].counts()[j], 2) << "grid point " << j;
       EXPECT_DOUBLE_EQ(g.average(w, 1)[j], 1.0);
@@ -83,7 +94,7 @@ TEST(Revolutions, TheOorReadAtTheContactMapsBackOntoTheGridItWasGivenOn) {
       double worst_one = 0.0;
       for (std::size_t j = 0; j < M; ++j)
         worst_one = std::max(worst_one, std::abs(one[j] - oor[w][j]));
-      EXPECT_LT(worst_one, 1e-3 * amplitude_m) << "wheel " << w;
+      EXPECT_LT(worst_one, tolerance(w)) << "wheel " << w;
     }
   }
 }
