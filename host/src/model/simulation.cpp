@@ -51,6 +51,15 @@ const ParameterTable<IntegratorSettings>& integratorParameters() {
         .min(10)
         .def(100000)
         .describe("steps per call before an integrator reports back");
+    t.add("equations_of_motion", &P::equations_of_motion)
+        .keyword("enum", Json::array({"closed_form", "simbody"}))
+        .def("closed_form")
+        .describe(
+            "closed_form: rk_merson at a fixed step evaluates the model's equations of motion "
+            "written out (the wheelset on the sleeper's vertical slider; the same forces, "
+            "equal to Simbody's realisation to round-off) and steps as Simbody's integrator "
+            "does, without Simbody's realisation chain; any other method or model runs on "
+            "Simbody. simbody: always Simbody's realisation and integrator");
     return t;
   }();
   return table;
@@ -76,6 +85,10 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& m, const Multibody
 
 Simulation::Simulation(WheelsetSystem& system, const IntegratorSettings& settings)
     : system_(system), settings_(settings) {
+  closed_form_ = settings_.equations_of_motion == "closed_form" &&
+                 settings_.method == "rk_merson" && settings_.fixed_step_s > 0.0 &&
+                 system_.hasClosedFormDynamics();
+  if (closed_form_) return;
   integrator_ = makeIntegrator(settings_.method, system_.system());
   if (settings_.fixed_step_s > 0.0) {
     integrator_->setFixedStepSize(settings_.fixed_step_s);
@@ -127,17 +140,80 @@ void Simulation::initialize(const State& state) {
                     " needs step × rate < " + formatNumber(limit) +
                     "; use fixed_step_s <= " + significant(0.9 * limit / rate) + " s"}});
   }
+  if (closed_form_) {
+    const int n = system_.stateSize();
+    state_ = state;
+    const Vector& y = state.getY();
+    t_ = state.getTime();
+    y_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) y_[static_cast<std::size_t>(i)] = y[i];
+    f_.resize(y_.size());
+    for (std::vector<double>* v : {&y0_, &f0_, &stage_, &fa_, &fb_, &y_report_})
+      v->resize(y_.size());
+    system_.calcClosedFormDerivatives(t_, y_.data(), f_.data());
+    t_reported_ = t_;
+    pending_ = false;
+    return;
+  }
   integrator_->initialize(state);
 }
 
 const State& Simulation::state() const {
+  if (closed_form_) return state_;
   return integrator_->getState();
+}
+
+bool Simulation::usesClosedForm() const {
+  return closed_form_;
+}
+
+void Simulation::stepClosedForm() {
+  // Runge–Kutta–Merson, as Simbody's RungeKuttaMersonIntegrator takes a fixed step (Hairer,
+  // Nørsett & Wanner, Solving ODEs I, table 4.1): stages at h/3, h/3, h/2 and h, the 4th
+  // order solution propagated, f0 the derivative left from the end of the last step.
+  const double h = settings_.fixed_step_s;
+  const double t0 = t_;
+  const std::size_t n = y_.size();
+  y0_.swap(y_);
+  f0_.swap(f_);
+  const std::vector<double>& y0 = y0_;
+  const std::vector<double>& f0 = f0_;
+  for (std::size_t i = 0; i < n; ++i) stage_[i] = y0[i] + (h / 3) * f0[i];
+  system_.calcClosedFormDerivatives(t0 + h / 3, stage_.data(), fa_.data());  // f1
+  for (std::size_t i = 0; i < n; ++i) stage_[i] = y0[i] + (h / 6) * (f0[i] + fa_[i]);
+  system_.calcClosedFormDerivatives(t0 + h / 3, stage_.data(), fa_.data());  // f2
+  for (std::size_t i = 0; i < n; ++i) stage_[i] = y0[i] + (h / 8) * (f0[i] + 3 * fa_[i]);
+  system_.calcClosedFormDerivatives(t0 + h / 2, stage_.data(), fb_.data());  // f3
+  for (std::size_t i = 0; i < n; ++i)
+    stage_[i] = y0[i] + (h / 2) * (f0[i] - 3 * fa_[i] + 4 * fb_[i]);
+  const double t1 = t0 + h;
+  system_.calcClosedFormDerivatives(t1, stage_.data(), fa_.data());  // f4
+  y_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) y_[i] = y0[i] + (h / 6) * (f0[i] + 4 * fb_[i] + fa_[i]);
+  t_ = t1;
+  f_.resize(n);
+  system_.calcClosedFormDerivatives(t_, y_.data(), f_.data());  // f0 of the next step
+}
+
+void Simulation::interpolateClosedForm(double t) {
+  // Cubic Hermite between the step's ends (Hairer, Nørsett & Wanner, Solving ODEs I,
+  // p. 190), as Simbody reports a time inside a step.
+  const double t0 = t_ - settings_.fixed_step_s;
+  const double h = t_ - t0, d = (t - t0) / h;
+  const double cy1 = d * d * (3 - 2 * d), cy0 = 1 - cy1;
+  const double hdd1 = h * d * (d - 1), cf1 = hdd1 * d, cf0 = cf1 - hdd1;
+  for (std::size_t i = 0; i < y_.size(); ++i)
+    y_report_[i] = cy0 * y0_[i] + cy1 * y_[i] + cf0 * f0_[i] + cf1 * f_[i];
 }
 long long Simulation::stepsTaken() const {
   return steps_;
 }
 
 void Simulation::advanceTo(double t_end, const StepCallback& onStep) {
+  if (closed_form_) {
+    advanceClosedForm(t_end, onStep);
+    return;
+  }
   StepRecord rec;
   const double V = system_.run().speed_m_s;
   auto position = [&](double t) { return system_.run().track_start_m + V * t; };
@@ -183,19 +259,62 @@ void Simulation::advanceTo(double t_end, const StepCallback& onStep) {
     }
     ++steps_;
     system_.calcStepRecord(s, rec);
-    if (!system_.failure().empty()) throw RunError(system_.failure());
-    if (!system_.run().allow_flight)
-      for (std::uint32_t side = 0; side < 2; ++side)
-        if (!rec.contact[side].in_contact) {
-          onStep(rec, s);
-          throw ContactLossError(std::string(side == 0 ? "left" : "right") +
-                                     " wheel lost contact at t = " + formatNumber(rec.time_s) +
-                                     " s, track position " +
-                                     formatNumber(rec.contact[side].track_position_m) + " m",
-                                 rec.time_s, rec.contact[side].track_position_m, side);
-        }
-    onStep(rec, s);
+    report(rec, s, onStep);
     if (integrator_->isSimulationOver()) break;
+  }
+}
+
+void Simulation::report(const StepRecord& rec, const State& s, const StepCallback& onStep) const {
+  if (!system_.failure().empty()) throw RunError(system_.failure());
+  if (!system_.run().allow_flight)
+    for (std::uint32_t side = 0; side < 2; ++side)
+      if (!rec.contact[side].in_contact) {
+        onStep(rec, s);
+        throw ContactLossError(std::string(side == 0 ? "left" : "right") +
+                                   " wheel lost contact at t = " + formatNumber(rec.time_s) +
+                                   " s, track position " +
+                                   formatNumber(rec.contact[side].track_position_m) + " m",
+                               rec.time_s, rec.contact[side].track_position_m, side);
+      }
+  onStep(rec, s);
+}
+
+void Simulation::advanceClosedForm(double t_end, const StepCallback& onStep) {
+  StepRecord rec;
+  const double V = system_.run().speed_m_s;
+  auto position = [&](double t) { return system_.run().track_start_m + V * t; };
+  // Steps of the fixed size from the start, whatever the report times; a report time
+  // inside a step is reported by interpolation and the step itself at the next call,
+  // which is how Simbody's integrator returns every internal step.
+  while (t_reported_ < t_end - 1e-12 * std::max(1.0, t_end)) {
+    if (!pending_) {
+      const double t_before = t_;
+      {
+        const watchdog::Scope watch("integrator step", t_before, position(t_before));
+        stepClosedForm();
+      }
+      if (!system_.failure().empty()) throw RunError(system_.failure());
+      for (double v : y_)
+        if (!std::isfinite(v))
+          throw RunError("the state became non-finite at t = " + formatNumber(t_) +
+                         " s, track position " + formatNumber(position(t_)) +
+                         " m (a force or the step size is out of hand)");
+      pending_ = true;
+    }
+    const double* y = y_.data();
+    double t = t_;
+    if (t_end < t_) {  // inside the step: an interpolated report, the step stays pending
+      interpolateClosedForm(t_end);
+      y = y_report_.data();
+      t = t_end;
+    } else {
+      pending_ = false;
+    }
+    ++steps_;  // every report, as on the Simbody path
+    t_reported_ = t;
+    system_.setStateY(state_, t, y);
+    system_.calcStepRecord(t, y, rec);
+    report(rec, state_, onStep);
   }
 }
 

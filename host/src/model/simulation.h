@@ -7,6 +7,7 @@ sample here, and the angle grid is filled by interpolation afterwards). **/
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/parameters.h"
@@ -25,6 +26,8 @@ struct IntegratorSettings {
   double max_step_s{};    ///< 0: no limit
   double min_step_s{};    ///< 0: no limit; else a smaller step needed is a run error
   int internal_step_limit{};
+  /** closed_form | simbody (see integratorParameters()) **/
+  std::string equations_of_motion;
 };
 
 /** The declaration of the `integrator` section (core/parameters.h). **/
@@ -61,11 +64,27 @@ class Simulation {
 
   const SimTK::State& state() const;
   long long stepsTaken() const;
+  /** Whether this run steps the closed-form equations of motion (equations_of_motion). **/
+  bool usesClosedForm() const;
 
  private:
+  /** Failure, contact loss, then onStep, for one reported state. **/
+  void report(const StepRecord& rec, const SimTK::State& s, const StepCallback& onStep) const;
+  void advanceClosedForm(double t_end_s, const StepCallback& onStep);
+  void stepClosedForm();
+  void interpolateClosedForm(double t_s);
+
   WheelsetSystem& system_;
   IntegratorSettings settings_;
   std::unique_ptr<SimTK::Integrator> integrator_;
+  /** Closed form: the state y at the end of the last step t_ and its derivative f_, the
+  step's start y0_, f0_, stage scratch, the last reported time and whether the last step
+  has yet to be reported (a report time fell inside it). **/
+  bool closed_form_ = false;
+  SimTK::State state_;
+  double t_ = 0.0, t_reported_ = 0.0;
+  bool pending_ = false;
+  std::vector<double> y_, f_, y0_, f0_, stage_, fa_, fb_, y_report_;
   long long steps_ = 0;
   /** Consecutive steps at the minimum step size (error control only). **/
   int forced_steps_ = 0;

@@ -35,9 +35,8 @@ Rotation planarFrame() {
   return Rotation(m, true);
 }
 
-bool sameVector(const Vector& a, const Vector& b) {
-  if (a.size() != b.size()) return false;
-  for (int i = 0; i < a.size(); ++i)
+bool sameY(const std::vector<double>& a, const double* b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i] != b[i]) return false;
   return true;
 }
@@ -72,21 +71,31 @@ struct WheelsetSystem::Impl {
   record reuses the force evaluation the integrator made at the step's end. **/
   struct Cached {
     double time = -1.0;
-    SimTK::Vector y;
+    std::vector<double> y;
     ContactRecord record;
   };
   mutable Cached cache[2];
   mutable long long cache_hits = 0;
 
-  /** Positions of the coordinates in the state's q and u (fixed after realizeModel). **/
+  /** Positions of the coordinates in the state's q and u (fixed after realizeModel), and
+  the length of q and of y = [q, u] (the system has no auxiliary states). **/
   int wq = 0, wu = 0, sq = 0, su = 0, rq[2] = {0, 0}, ru[2] = {0, 0};
+  int nq = 0, ny = 0;
   MobilizedBodyIndex wheelset_ix, sleeper_ix, rail_ix[2];
+  /** y of the last State handed in, copied once so that the caches compare plain arrays. **/
+  mutable std::vector<double> y_of_state;
+  const double* yOf(const State& s) const {
+    const Vector& y = s.getY();
+    y_of_state.resize(static_cast<std::size_t>(y.size()));
+    for (int i = 0; i < y.size(); ++i) y_of_state[static_cast<std::size_t>(i)] = y[i];
+    return y_of_state.data();
+  }
 
   /** Body kinematics of one state, straight from q and u: the force elements all need
   it, and reading it once avoids the many handle look-ups of the MobilizedBody API. **/
   struct Kinematics {
     double time = -1.0;
-    Vector y;
+    std::vector<double> y;
     double yaw = 0, roll = 0, spin = 0;
     Rotation R_GW;
     Vec3 p_O, v_O, w_W;
@@ -95,11 +104,9 @@ struct WheelsetSystem::Impl {
     double q_pad[2] = {0, 0}, u_pad[2] = {0, 0};
   };
   mutable Kinematics kin_cache;
-  const Kinematics& kinematics(const State& s) const;
-
-  double sleeperZ(const State& s) const { return kinematics(s).z_s; }
-  double sleeperY(const State& s) const { return kinematics(s).y_s; }
-  double sleeperRoll(const State& s) const { return kinematics(s).roll_s; }
+  /** Kinematics at time t of y = [q, u] (Simbody's layout of the state's Y). **/
+  const Kinematics& kinematics(double t, const double* y) const;
+  const Kinematics& kinematics(const State& s) const { return kinematics(s.getTime(), yOf(s)); }
 
   void fail(const std::string& message) const {
     if (failure.empty()) failure = message;
@@ -110,31 +117,57 @@ struct WheelsetSystem::Impl {
   irregularity, laterally and vertically, with the cross level as roll). **/
   void frameAttachment(double t, double sigma, Vec3& position, Vec3& velocity) const;
 
-  /** Solves contact `side` in state s (realized to Velocity). **/
-  void compute(const State& s, std::uint32_t side, ContactRecord& rec) const;
+  /** Solves contact `side` at time t in y = [q, u]. **/
+  void compute(double t, const double* y, std::uint32_t side, ContactRecord& rec) const;
+  void compute(const State& s, std::uint32_t side, ContactRecord& rec) const {
+    compute(s.getTime(), yOf(s), side, rec);
+  }
 
   /** compute(), unless the same state was solved last (a step's record and the next
   step's first stage see the same state). **/
-  const ContactRecord& cachedCompute(const State& s, std::uint32_t side) const {
+  const ContactRecord& cachedCompute(double t, const double* y, std::uint32_t side) const {
     Cached& c = cache[side];
-    if (c.time == s.getTime() && sameVector(c.y, s.getY())) {
+    if (c.time == t && c.y.size() == static_cast<std::size_t>(ny) && sameY(c.y, y)) {
       ++cache_hits;
       return c.record;
     }
-    compute(s, side, c.record);
-    c.time = s.getTime();
-    c.y = s.getY();
+    compute(t, y, side, c.record);
+    c.time = t;
+    c.y.assign(y, y + ny);
     return c.record;
   }
+  const ContactRecord& cachedCompute(const State& s, std::uint32_t side) const {
+    return cachedCompute(s.getTime(), yOf(s), side);
+  }
+
+  /** The forces of the model's elements, each as Simbody's force elements apply them:
+  spatial forces (moment about the body origin, force; ground frame) on bodies and
+  forces along mobilities. **/
+  SpatialVec contactOnWheelset(const ContactRecord& rec, const Kinematics& k) const {
+    return SpatialVec(cross(rec.point_G - k.p_O, rec.force_G) + rec.moment_G, rec.force_G);
+  }
+  /** The rail's (or, without pads, the sleeper's) reaction to contact `side`, about that
+  body's origin. **/
+  SpatialVec contactOnTrack(const ContactRecord& rec, const Kinematics& k,
+                            std::uint32_t side) const;
+  SpatialVec suspensionOnWheelset(double t, const Kinematics& k) const;
+  /** Ballast force (or moment) along each of the sleeper's mobilities, [roll, lateral,
+  vertical] of a planar sleeper or [vertical] of a sliding one, and along each pad. **/
+  void trackMobilityForces(double t, const Kinematics& k, double along[3], double pad[2]) const;
+
+  /** The equations of motion in closed form (closedFormDynamics()): ẏ at time t. **/
+  bool closed_form = false;
+  void calcDerivatives(double t, const double* y, double* ydot) const;
 };
 
-const WheelsetSystem::Impl::Kinematics& WheelsetSystem::Impl::kinematics(const State& s) const {
+const WheelsetSystem::Impl::Kinematics& WheelsetSystem::Impl::kinematics(double t,
+                                                                         const double* y) const {
   Kinematics& k = kin_cache;
-  if (k.time == s.getTime() && sameVector(k.y, s.getY())) return k;
-  k.time = s.getTime();
-  k.y = s.getY();
-  const Vector& q = s.getQ();
-  const Vector& u = s.getU();
+  if (k.time == t && k.y.size() == static_cast<std::size_t>(ny) && sameY(k.y, y)) return k;
+  k.time = t;
+  k.y.assign(y, y + ny);
+  const double* q = y;
+  const double* u = y + nq;
   // Bushing: q = [yaw, roll, spin, z, x, y]; u = their rates (Euler angle derivatives).
   k.yaw = q[wq + kYaw];
   k.roll = q[wq + kRoll];
@@ -199,11 +232,11 @@ void WheelsetSystem::Impl::frameAttachment(double t, double sigma, Vec3& pos, Ve
   vel = Vec3(-sigma * l * yaw_rate, V * dy, V * (dz + sigma * l * droll));
 }
 
-void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRecord& rec) const {
+void WheelsetSystem::Impl::compute(double t, const double* y, std::uint32_t side,
+                                   ContactRecord& rec) const {
   const double sigma = side == 0 ? 1.0 : -1.0;
   const double V = run->speed_m_s;
-  const double t = s.getTime();
-  const Kinematics& k = kinematics(s);
+  const Kinematics& k = kinematics(t, y);
   const double roll = k.roll, spin = k.spin;
   const Vec3& p_O = k.p_O;
   const Vec3& v_O = k.v_O;
@@ -342,6 +375,121 @@ void WheelsetSystem::Impl::compute(const State& s, std::uint32_t side, ContactRe
   rec.moment_G = (std::isnan(o.spin_moment_Nm) ? 0.0 : o.spin_moment_Nm) * Vec3(n);
 }
 
+SpatialVec WheelsetSystem::Impl::contactOnTrack(const ContactRecord& rec, const Kinematics& k,
+                                                std::uint32_t side) const {
+  if (model->rail_pads.enabled) {
+    // Rail body origin: on the sleeper at the rail's lateral place, moved by the pad.
+    const double sigma = side == 0 ? 1.0 : -1.0;
+    const Vec3 p_R =
+        k.p_S + Rotation(k.roll_s, XAxis) * Vec3(0, sigma * rail_half_spacing, k.q_pad[side]);
+    return -SpatialVec(cross(rec.point_G - p_R, rec.force_G) + rec.moment_G, rec.force_G);
+  }
+  return -SpatialVec(cross(rec.point_G - k.p_S, rec.force_G) + rec.moment_G, rec.force_G);
+}
+
+/** Three-axis spring-dampers at both axle ends to the frame running at V, with the
+vertical preload, and the traction torque. **/
+SpatialVec WheelsetSystem::Impl::suspensionOnWheelset(double t, const Kinematics& k) const {
+  const SuspensionParams& p = model->suspension;
+  SpatialVec total(Vec3(0), Vec3(0));
+  for (double sigma : {1.0, -1.0}) {
+    const Vec3 r = k.R_GW * Vec3(0, sigma * p.lateral_half_spacing_m, 0);  // on the axle axis
+    const Vec3 pos = k.p_O + r, vel = k.v_O + cross(k.w_W, r);
+    Vec3 frame, frame_vel;
+    frameAttachment(t, sigma, frame, frame_vel);
+    const Vec3 d = pos - frame, dv = vel - frame_vel;
+    const Vec3 F(
+        -p.stiffness_longitudinal_N_per_m * d[0] - p.damping_longitudinal_N_s_per_m * dv[0],
+        -p.stiffness_lateral_N_per_m * d[1] - p.damping_lateral_N_s_per_m * dv[1],
+        -p.preload_N - p.stiffness_vertical_N_per_m * d[2] - p.damping_vertical_N_s_per_m * dv[2]);
+    total += SpatialVec(cross(r, F), F);
+  }
+  if (traction_torque_Nm != 0.0) total[0] += traction_torque_Nm * (k.R_GW * Vec3(0, 1, 0));
+  return total;
+}
+
+/** Ballast under the sleeper (with the support stiffness factor of the excitation),
+and rail pads under the rails. **/
+void WheelsetSystem::Impl::trackMobilityForces(double t, const Kinematics& k, double along[3],
+                                               double pad[2]) const {
+  const SleeperParams& p = model->sleeper;
+  const double x_track = run->track_start_m + run->speed_m_s * t;
+  const double factor =
+      inputs->support_factor.empty() ? 1.0 : inputs->support_factor.value(x_track);
+  const double vertical = -factor * p.ballast_stiffness_vertical_N_per_m * k.z_s -
+                          p.ballast_damping_vertical_N_s_per_m * k.vz_s;
+  if (sleeper_planar) {  // u = [roll, lateral, vertical]
+    along[0] = -p.ballast_stiffness_roll_N_m_per_rad * k.roll_s -
+               p.ballast_damping_roll_N_m_s_per_rad * k.wroll_s;
+    along[1] =
+        -p.ballast_stiffness_lateral_N_per_m * k.y_s - p.ballast_damping_lateral_N_s_per_m * k.vy_s;
+    along[2] = vertical;
+  } else {
+    along[0] = vertical;
+  }
+  const RailPadParams& r = model->rail_pads;
+  for (int side = 0; side < 2; ++side)
+    pad[side] = r.enabled
+                    ? -r.stiffness_N_per_m * k.q_pad[side] - r.damping_N_s_per_m * k.u_pad[side]
+                    : 0.0;
+}
+
+void WheelsetSystem::Impl::calcDerivatives(double t, const double* y, double* ydot) const {
+  const Kinematics& k = kinematics(t, y);
+  const double g = model->gravity_m_per_s2;
+  // The force elements, as the Simbody system applies them (each contact counts one
+  // evaluation, as each contact force element does).
+  evaluations += 2;
+  SpatialVec F = suspensionOnWheelset(t, k);
+  Vec3 F_sleeper(0);
+  for (std::uint32_t side = 0; side < 2; ++side) {
+    const ContactRecord& rec = cachedCompute(t, y, side);
+    if (!rec.in_contact) continue;
+    F += contactOnWheelset(rec, k);
+    F_sleeper -= rec.force_G;
+  }
+  double ballast[3] = {0, 0, 0}, pad[2] = {0, 0};
+  trackMobilityForces(t, k, ballast, pad);
+
+  // Bushing and slider: the time derivatives of the coordinates are the speeds.
+  for (int i = 0; i < nq; ++i) ydot[i] = y[nq + i];
+  double* udot = ydot + nq;
+  const double* u = y + nq;
+
+  // Wheelset: its origin is its centre of mass, so the translations carry m a = F + m g.
+  const WheelsetParams& w = model->wheelset;
+  udot[wu + kLongitudinal] = F[1][0] / w.mass_kg;
+  udot[wu + kLateral] = F[1][1] / w.mass_kg;
+  udot[wu + kVertical] = F[1][2] / w.mass_kg - g;
+  // Rotation: Euler's equations in the ground frame, I ω̇ + ω × I ω = M, with the
+  // inertia turned by yaw, roll and spin (body axes: x roll, y spin, z yaw).
+  const Rotation R_GB = k.R_GW * Rotation(k.spin, YAxis);
+  const Mat33 I_B(w.roll_inertia_kg_m2, 0, 0,  //
+                  0, w.spin_inertia_kg_m2, 0,  //
+                  0, 0, w.yaw_inertia_kg_m2);
+  const Mat33 I_G = R_GB.asMat33() * I_B * (~R_GB).asMat33();
+  const Vec3 wdot = I_G.invert() * (F[0] - cross(k.w_W, I_G * k.w_W));
+  // ω = E(q) q̇ with the columns of E the yaw, roll and spin axes (ground z, the yawed x,
+  // the yawed and rolled y), so ω̇ = E q̈ + Ė q̇: the roll axis turns with the yaw rate,
+  // the spin axis with the yaw and roll rates.
+  const Vec3 e_yaw(0, 0, 1);
+  const Vec3 e_roll = Rotation(k.yaw, ZAxis) * Vec3(1, 0, 0);
+  const Vec3 e_spin = k.R_GW * Vec3(0, 1, 0);
+  const double u_yaw = u[wu + kYaw], u_roll = u[wu + kRoll], u_spin = u[wu + kSpin];
+  const Vec3 w_frame = u_yaw * e_yaw + u_roll * e_roll;
+  const Vec3 Edot_u = u_roll * cross(u_yaw * e_yaw, e_roll) + u_spin * cross(w_frame, e_spin);
+  const Mat33 E(e_yaw[0], e_roll[0], e_spin[0],  //
+                e_yaw[1], e_roll[1], e_spin[1],  //
+                e_yaw[2], e_roll[2], e_spin[2]);
+  const Vec3 qdd = E.invert() * (wdot - Edot_u);
+  udot[wu + kYaw] = qdd[0];
+  udot[wu + kRoll] = qdd[1];
+  udot[wu + kSpin] = qdd[2];
+
+  // Sleeper on its vertical slider (its origin is its centre of mass).
+  udot[su] = (F_sleeper[2] + ballast[0]) / model->sleeper.mass_kg - g;
+}
+
 namespace {
 
 class ContactForce final : public Force::Custom::Implementation {
@@ -353,19 +501,9 @@ class ContactForce final : public Force::Custom::Implementation {
     const ContactRecord& rec = impl_->cachedCompute(s, side_);
     if (!rec.in_contact) return;
     const WheelsetSystem::Impl::Kinematics& k = impl_->kinematics(s);
-    bodyForces[impl_->wheelset_ix] +=
-        SpatialVec(cross(rec.point_G - k.p_O, rec.force_G) + rec.moment_G, rec.force_G);
-    if (impl_->model->rail_pads.enabled) {
-      // Rail body origin: on the sleeper at the rail's lateral place, moved by the pad.
-      const double sigma = side_ == 0 ? 1.0 : -1.0;
-      const Vec3 p_R = k.p_S + Rotation(k.roll_s, XAxis) *
-                                   Vec3(0, sigma * impl_->rail_half_spacing, k.q_pad[side_]);
-      bodyForces[impl_->rail_ix[side_]] -=
-          SpatialVec(cross(rec.point_G - p_R, rec.force_G) + rec.moment_G, rec.force_G);
-    } else {
-      bodyForces[impl_->sleeper_ix] -=
-          SpatialVec(cross(rec.point_G - k.p_S, rec.force_G) + rec.moment_G, rec.force_G);
-    }
+    bodyForces[impl_->wheelset_ix] += impl_->contactOnWheelset(rec, k);
+    bodyForces[impl_->model->rail_pads.enabled ? impl_->rail_ix[side_] : impl_->sleeper_ix] +=
+        impl_->contactOnTrack(rec, k, side_);
   }
   Real calcPotentialEnergy(const State&) const override { return 0; }  // energy not tracked
 
@@ -374,36 +512,13 @@ class ContactForce final : public Force::Custom::Implementation {
   std::uint32_t side_;
 };
 
-/** Three-axis spring-dampers at both axle ends to the frame running at V, with the
-vertical preload, and the traction torque. **/
 class SuspensionForce final : public Force::Custom::Implementation {
  public:
   explicit SuspensionForce(const WheelsetSystem::Impl* impl) : impl_(impl) {}
   void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
                  Vector&) const override {
-    const SuspensionParams& p = impl_->model->suspension;
-    const WheelsetSystem::Impl::Kinematics& k = impl_->kinematics(s);
-    const Vec3& p_O = k.p_O;
-    const Vec3& v_O = k.v_O;
-    const Vec3& w = k.w_W;
-    const Rotation& R_GW = k.R_GW;
-    SpatialVec total(Vec3(0), Vec3(0));
-    for (double sigma : {1.0, -1.0}) {
-      const Vec3 r = R_GW * Vec3(0, sigma * p.lateral_half_spacing_m, 0);  // on the axle axis
-      const Vec3 pos = p_O + r, vel = v_O + cross(w, r);
-      Vec3 frame, frame_vel;
-      impl_->frameAttachment(s.getTime(), sigma, frame, frame_vel);
-      const Vec3 d = pos - frame, dv = vel - frame_vel;
-      const Vec3 F(
-          -p.stiffness_longitudinal_N_per_m * d[0] - p.damping_longitudinal_N_s_per_m * dv[0],
-          -p.stiffness_lateral_N_per_m * d[1] - p.damping_lateral_N_s_per_m * dv[1],
-          -p.preload_N - p.stiffness_vertical_N_per_m * d[2] -
-              p.damping_vertical_N_s_per_m * dv[2]);
-      total += SpatialVec(cross(r, F), F);
-    }
-    if (impl_->traction_torque_Nm != 0.0)
-      total[0] += impl_->traction_torque_Nm * (R_GW * Vec3(0, 1, 0));
-    bodyForces[impl_->wheelset_ix] += total;
+    bodyForces[impl_->wheelset_ix] +=
+        impl_->suspensionOnWheelset(s.getTime(), impl_->kinematics(s));
   }
   Real calcPotentialEnergy(const State& s) const override {
     const SuspensionParams& p = impl_->model->suspension;
@@ -418,36 +533,17 @@ class SuspensionForce final : public Force::Custom::Implementation {
   const WheelsetSystem::Impl* impl_;
 };
 
-/** Ballast under the sleeper (with the support stiffness factor of the excitation),
-and rail pads under the rails. **/
 class TrackForce final : public Force::Custom::Implementation {
  public:
   explicit TrackForce(const WheelsetSystem::Impl* impl) : impl_(impl) {}
   void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
                  Vector& mobilityForces) const override {
-    const SleeperParams& p = impl_->model->sleeper;
-    const double x_track = impl_->run->track_start_m + impl_->run->speed_m_s * s.getTime();
-    const double factor =
-        impl_->inputs->support_factor.empty() ? 1.0 : impl_->inputs->support_factor.value(x_track);
-    const WheelsetSystem::Impl::Kinematics& k = impl_->kinematics(s);
+    double sleeper[3] = {0, 0, 0}, pad[2] = {0, 0};
+    impl_->trackMobilityForces(s.getTime(), impl_->kinematics(s), sleeper, pad);
     const int su = impl_->su;
-    if (impl_->sleeper_planar) {  // u = [roll, lateral, vertical]
-      mobilityForces[su] += -p.ballast_stiffness_roll_N_m_per_rad * k.roll_s -
-                            p.ballast_damping_roll_N_m_s_per_rad * k.wroll_s;
-      mobilityForces[su + 1] += -p.ballast_stiffness_lateral_N_per_m * k.y_s -
-                                p.ballast_damping_lateral_N_s_per_m * k.vy_s;
-      mobilityForces[su + 2] += -factor * p.ballast_stiffness_vertical_N_per_m * k.z_s -
-                                p.ballast_damping_vertical_N_s_per_m * k.vz_s;
-    } else {
-      mobilityForces[su] += -factor * p.ballast_stiffness_vertical_N_per_m * k.z_s -
-                            p.ballast_damping_vertical_N_s_per_m * k.vz_s;
-    }
-    if (impl_->model->rail_pads.enabled) {
-      const RailPadParams& r = impl_->model->rail_pads;
-      for (int side = 0; side < 2; ++side)
-        mobilityForces[impl_->ru[side]] +=
-            -r.stiffness_N_per_m * k.q_pad[side] - r.damping_N_s_per_m * k.u_pad[side];
-    }
+    for (int i = 0; i < (impl_->sleeper_planar ? 3 : 1); ++i) mobilityForces[su + i] += sleeper[i];
+    if (impl_->model->rail_pads.enabled)
+      for (int side = 0; side < 2; ++side) mobilityForces[impl_->ru[side]] += pad[side];
   }
   Real calcPotentialEnergy(const State&) const override { return 0; }  // energy not tracked
 
@@ -529,9 +625,35 @@ WheelsetSystem::WheelsetSystem(const VehicleModel& model, const RunSettings& run
       impl_->rq[side] = impl_->rails[side].getFirstQIndex(s);
       impl_->ru[side] = impl_->rails[side].getFirstUIndex(s);
     }
+  impl_->nq = s.getNQ();
+  impl_->ny = s.getNY();
+  // The closed form covers the wheelset on a sliding sleeper: no constraints, no rails of
+  // their own, as many speeds as coordinates and no auxiliary states.
+  impl_->closed_form = !impl_->sleeper_planar && !model_.rail_pads.enabled && s.getNZ() == 0 &&
+                       s.getNU() == s.getNQ() && matter_.getNumConstraints() == 0;
 }
 
 WheelsetSystem::~WheelsetSystem() = default;
+
+bool WheelsetSystem::hasClosedFormDynamics() const {
+  return impl_->closed_form;
+}
+int WheelsetSystem::stateSize() const {
+  return impl_->ny;
+}
+void WheelsetSystem::calcClosedFormDerivatives(double t, const double* y, double* ydot) const {
+  impl_->calcDerivatives(t, y, ydot);
+}
+void WheelsetSystem::setStateY(SimTK::State& s, double t, const double* y) const {
+  const Impl& im = *impl_;
+  s.setTime(t);
+  for (int i = 0; i < 6; ++i) {
+    im.wheelset.setOneQ(s, i, y[im.wq + i]);
+    im.wheelset.setOneU(s, i, y[im.nq + im.wu + i]);
+  }
+  im.sleeper.setOneQ(s, 0, y[im.sq]);
+  im.sleeper.setOneU(s, 0, y[im.nq + im.su]);
+}
 
 void WheelsetSystem::setTrackInputs(std::shared_ptr<const TrackInputs> inputs) {
   impl_->inputs = inputs ? std::move(inputs) : std::make_shared<TrackInputs>();
@@ -630,19 +752,23 @@ void WheelsetSystem::calcContact(const State& s, std::uint32_t side, ContactReco
 }
 
 void WheelsetSystem::calcStepRecord(const State& s, StepRecord& r) const {
-  r.time_s = s.getTime();
-  for (std::uint32_t side = 0; side < 2; ++side) r.contact[side] = impl_->cachedCompute(s, side);
-  const Impl::Kinematics& k = impl_->kinematics(s);
+  calcStepRecord(s.getTime(), impl_->yOf(s), r);
+}
+
+void WheelsetSystem::calcStepRecord(double t, const double* y, StepRecord& r) const {
+  r.time_s = t;
+  for (std::uint32_t side = 0; side < 2; ++side) r.contact[side] = impl_->cachedCompute(t, y, side);
+  const Impl::Kinematics& k = impl_->kinematics(t, y);
   r.wheelset_yaw_rad = k.yaw;
   r.wheelset_roll_rad = k.roll;
   r.wheelset_z_m = k.p_O[2];
   r.wheelset_x_m = k.p_O[0];
   r.wheelset_y_m = k.p_O[1];
-  r.spin_rate_rad_s = s.getU()[impl_->wu + kSpin];
+  r.spin_rate_rad_s = y[impl_->nq + impl_->wu + kSpin];
   r.track_position_m = run_.track_start_m + run_.speed_m_s * r.time_s + r.wheelset_x_m;
-  r.sleeper_z_m = impl_->sleeperZ(s);
-  r.sleeper_y_m = impl_->sleeperY(s);
-  r.sleeper_roll_rad = impl_->sleeperRoll(s);
+  r.sleeper_z_m = k.z_s;
+  r.sleeper_y_m = k.y_s;
+  r.sleeper_roll_rad = k.roll_s;
 }
 
 long long WheelsetSystem::recordCacheHits() const {

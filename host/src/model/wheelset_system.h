@@ -119,6 +119,23 @@ class WheelsetSystem {
   void calcContact(const SimTK::State& s, std::uint32_t side, ContactRecord& out) const;
   /** Full snapshot (state realized to Velocity). **/
   void calcStepRecord(const SimTK::State& s, StepRecord& out) const;
+  /** The same at time t_s of y = [q, u], laid out as the State's Y. **/
+  void calcStepRecord(double t_s, const double* y, StepRecord& out) const;
+
+  /** Whether the equations of motion of this system are also available in closed form
+  (calcClosedFormDerivatives): the wheelset's six coordinates on the vertical slider of
+  the sleeper, with no planar sleeper and no rail pads. **/
+  bool hasClosedFormDynamics() const;
+  /** Length of y = [q, u] (the system has no auxiliary states). **/
+  int stateSize() const;
+  /** ẏ at time t_s of y, from the same force elements as the Simbody system and the
+  Newton–Euler equations of its bodies written out (Bushing: Euler-angle rates, so
+  q̇ = u). Agrees with Simbody's realisation of the same state to round-off
+  (test_closed_form_dynamics). Only when hasClosedFormDynamics(). **/
+  void calcClosedFormDerivatives(double t_s, const double* y, double* ydot) const;
+  /** Sets time and y of s through the mobilizers (see addToCoordinate). Only when
+  hasClosedFormDynamics(). **/
+  void setStateY(SimTK::State& s, double t_s, const double* y) const;
 
   /** First failure seen inside a force evaluation (a plug-in error, a NaN), or empty.
   Force elements do not throw through the integrator; the driver checks this. **/

@@ -230,6 +230,9 @@ struct IterationState {
   double wall_s = 0.0;
   /** frequency_domain: the transfer and track wear this iteration used (null otherwise). **/
   Json frequency_domain;
+  /** This iteration's rows of oor_vs_angle.csv and wear_vs_angle.csv, header first,
+  rendered once (the tables are written again after every iteration). **/
+  mutable std::string oor_rows, wear_rows;
 };
 
 Json toJson(const IterationState& s) {
@@ -264,7 +267,8 @@ std::string checkpointName(int i) {
   return buf;
 }
 
-/** Writes every result file from the history (iterations 0..k). **/
+/** Writes every result file from the history (iterations 0..k); the figures only with
+`figures` (the run ended, done or failed). **/
 void writeResults(RunContext& ctx, const std::vector<IterationState>& history, int max_order,
                   const Json& status, bool figures) {
   const std::size_t M = history.front().oor[0].size();
@@ -307,29 +311,46 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
       .add("phase_deg", o_ph);
   ctx.results.writeCsv("oor_orders.csv", orders_table);
 
-  // OOR and wear versus angle, long format.
-  std::vector<double> it, ang, oor_um, wear, wearf;
-  std::vector<std::string> wh;
-  for (const IterationState& s : history)
-    for (int w = 0; w < 2; ++w)
-      for (std::size_t j = 0; j < M; ++j) {
-        it.push_back(s.iteration);
-        wh.push_back(wheels[w]);
-        ang.push_back(360.0 * static_cast<double>(j) / static_cast<double>(M));
-        oor_um.push_back(s.oor[w][j] * 1e6);
-        wear.push_back(s.wear_average[w].empty() ? NAN : s.wear_average[w][j]);
-        wearf.push_back(s.wear_filtered[w].empty() ? NAN : s.wear_filtered[w][j]);
-      }
-  CsvTable oor_table;
-  oor_table.add("iteration", it).addText("wheel", wh).add("angle_deg", ang).add("oor_um", oor_um);
-  ctx.results.writeCsv("oor_vs_angle.csv", oor_table);
-  CsvTable wear_table;
-  wear_table.add("iteration", it)
-      .addText("wheel", wh)
-      .add("angle_deg", ang)
-      .add("wear_depth_m", wear)
-      .add("wear_fluctuation_m", wearf);
-  ctx.results.writeCsv("wear_vs_angle.csv", wear_table);
+  // OOR and wear versus angle, long format, written after every iteration so that a run
+  // stopped hard keeps the tables of the iterations it finished; each iteration's rows are
+  // rendered once.
+  std::string oor_csv, wear_csv;
+  for (const IterationState& s : history) {
+    if (s.oor_rows.empty()) {
+      std::vector<double> it, ang, oor_um, wear, wearf;
+      std::vector<std::string> wh;
+      for (int w = 0; w < 2; ++w)
+        for (std::size_t j = 0; j < M; ++j) {
+          it.push_back(s.iteration);
+          wh.push_back(wheels[w]);
+          ang.push_back(360.0 * static_cast<double>(j) / static_cast<double>(M));
+          oor_um.push_back(s.oor[w][j] * 1e6);
+          wear.push_back(s.wear_average[w].empty() ? NAN : s.wear_average[w][j]);
+          wearf.push_back(s.wear_filtered[w].empty() ? NAN : s.wear_filtered[w][j]);
+        }
+      CsvTable oor_table;
+      oor_table.add("iteration", it)
+          .addText("wheel", wh)
+          .add("angle_deg", ang)
+          .add("oor_um", oor_um);
+      s.oor_rows = oor_table.csv();
+      CsvTable wear_table;
+      wear_table.add("iteration", it)
+          .addText("wheel", wh)
+          .add("angle_deg", ang)
+          .add("wear_depth_m", wear)
+          .add("wear_fluctuation_m", wearf);
+      s.wear_rows = wear_table.csv();
+    }
+    // The header line once, from the first iteration.
+    auto append = [&](std::string& out, const std::string& rows) {
+      out.append(rows, out.empty() ? 0 : rows.find('\n') + 1, std::string::npos);
+    };
+    append(oor_csv, s.oor_rows);
+    append(wear_csv, s.wear_rows);
+  }
+  ctx.results.writeText("oor_vs_angle.csv", oor_csv);
+  ctx.results.writeText("wear_vs_angle.csv", wear_csv);
 
   // frequency_domain: every derived wear transfer, by the iteration it was derived for.
   {

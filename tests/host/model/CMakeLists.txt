@@ -22,3 +22,9 @@ polywear_test(test_model_configuration LABELS unit SOURCES test_model_configurat
 polywear_test(test_running_modes LABELS verification SOURCES test_running_modes.cpp)
 add_dependencies(test_running_modes model_fixture_contact)
 target_compile_definitions(test_running_modes PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")
+
+# The closed-form equations of motion and their stepping against Simbody's realisation and
+# RungeKuttaMersonIntegrator (a quarter of a second of simulation).
+polywear_test(test_closed_form_dynamics LABELS verification SOURCES test_closed_form_dynamics.cpp
+  DEPENDS model_fixture_contact)
+target_compile_definitions(test_closed_form_dynamics PRIVATE MODEL_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins")

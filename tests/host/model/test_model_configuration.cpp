@@ -160,7 +160,8 @@ TEST(ModelConfiguration, AModelMayNotSetTheTableLoad) {
 
 TEST(ModelConfiguration, TheIntegratorDefaultsAreTheSchemas) {
   const model::IntegratorSettings s = model::defaultIntegratorSettings();
-  EXPECT_EQ(expectDefaults(model::integratorParameters(), s, "/integrator"), 6);
+  EXPECT_EQ(expectDefaults(model::integratorParameters(), s, "/integrator"), 7);
+  EXPECT_EQ(s.equations_of_motion, "closed_form");
   EXPECT_EQ(s.method, "rk_merson");  // the accuracy study's choice (models/vehicles/README.md)
   EXPECT_EQ(s.fixed_step_s, 2.5e-4);
 }
