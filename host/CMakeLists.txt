@@ -26,9 +26,10 @@ polywear_warnings(polywear_mechanics)
 # FASTSIM's strip march is vectorised over the strips: its loop selects between values
 # computed everywhere, which the compiler does only when a comparison or a square root
 # may not trap or set errno. No caller reads errno or the floating-point traps; the
-# values computed are the IEEE ones either way.
+# values computed are the IEEE ones either way. No contraction into fused multiply-adds
+# (which AVX-512 brings along): every variant of the march rounds alike.
 set_source_files_properties(mechanics/fastsim.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-math-errno;-fno-trapping-math")
+  "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 # --- the built-in default experiment, embedded into the program --------------------
 set(POLYWEAR_DEFAULT_EXPERIMENT ${PROJECT_SOURCE_DIR}/models/experiments/default_evolution.json)

@@ -480,18 +480,30 @@ double cachedGridPressureIntegral(std::uint32_t nx, std::uint32_t ny) {
   return cached.value;
 }
 
-// On x86-64 the march is compiled a second time for AVX2 (four strips per instruction
-// instead of two) and chosen at run time. AVX2 without FMA rounds every operation as
-// SSE2 does, so the two give the same bits.
+// On x86-64 the march is compiled again for AVX2 (four strips per instruction instead of
+// two) and for AVX-512 (eight), and the widest the processor has is chosen at run time.
+// The file is compiled without contraction into fused multiply-adds (which AVX-512F brings
+// along), so every operation rounds as in SSE2 and all three give the same bits.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define FASTSIM_AVX2 1
 __attribute__((target("avx2"))) void runStripMarchAvx2(StripMarch& march, Sums& s) {
+  march.run(s);
+}
+__attribute__((target("avx512f,avx512dq,avx512vl,prefer-vector-width=512"))) void
+runStripMarchAvx512(StripMarch& march, Sums& s) {
   march.run(s);
 }
 #endif
 
 void runStripMarch(StripMarch& march, Sums& s) {
 #ifdef FASTSIM_AVX2
+  static const bool avx512 = __builtin_cpu_supports("avx512f") &&
+                             __builtin_cpu_supports("avx512dq") &&
+                             __builtin_cpu_supports("avx512vl");
+  if (avx512) {
+    runStripMarchAvx512(march, s);
+    return;
+  }
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2) {
     runStripMarchAvx2(march, s);
