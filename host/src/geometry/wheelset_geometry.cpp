@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace polywear::geometry {
 
@@ -519,7 +521,9 @@ void WheelsetGeometry::buildTable() {
   dphi_ = 2.0 * T.roll_max_rad / static_cast<double>(nphi_ - 1);
 
   const bool elastic = setup_.elastic.table_contact_point == TableContactPoint::VirtualPenetration;
-  for (std::uint32_t side = 0; side < 2; ++side) {
+  // The two rails' tables share nothing: the right one is built on a second thread where
+  // the machine has one (the same nodes in the same order either way, so the same bits).
+  auto buildSide = [&](std::uint32_t side) {
     const Side& s = sides_[side];
     std::vector<Node>& nodes = table_[side];
     nodes.assign(ny_ * nphi_, Node{});
@@ -585,7 +589,28 @@ void WheelsetGeometry::buildTable() {
       std::swap(patch_prev, patch_cur);
       if (elastic) guess = 0.0;
     }
+  };
+  if (std::thread::hardware_concurrency() < 2) {
+    buildSide(0);
+    buildSide(1);
+    return;
   }
+  std::exception_ptr right_failed;
+  std::thread right([&] {
+    try {
+      buildSide(1);
+    } catch (...) {
+      right_failed = std::current_exception();
+    }
+  });
+  try {
+    buildSide(0);
+  } catch (...) {
+    right.join();
+    throw;
+  }
+  right.join();
+  if (right_failed) std::rethrow_exception(right_failed);
 }
 
 WheelsetGeometry::RowValue WheelsetGeometry::evalRow(const std::vector<Node>& nodes, std::size_t j,

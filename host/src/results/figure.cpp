@@ -14,10 +14,10 @@ namespace fs = std::filesystem;
 namespace {
 std::atomic<bool> warned_missing{false};
 
-/** Runs `gnuplot script` in `dir` without a shell; true on success. **/
-bool runGnuplot(const fs::path& dir, const std::string& script) {
+/** Starts `gnuplot script` in `dir` without a shell; the child's pid, or -1. **/
+pid_t startGnuplot(const fs::path& dir, const std::string& script) {
   const pid_t pid = ::fork();
-  if (pid < 0) return false;
+  if (pid < 0) return -1;
   if (pid == 0) {
     if (::chdir(dir.c_str()) != 0) ::_exit(126);
     // gnuplot's chatter (and its warnings about flat data) would mix into the progress display;
@@ -28,6 +28,12 @@ bool runGnuplot(const fs::path& dir, const std::string& script) {
     ::execlp("gnuplot", "gnuplot", script.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
+  return pid;
+}
+
+/** Waits for a gnuplot started by startGnuplot; true on success. **/
+bool finishGnuplot(pid_t pid) {
+  if (pid < 0) return false;
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
   }
@@ -39,6 +45,11 @@ bool runGnuplot(const fs::path& dir, const std::string& script) {
     return false;
   }
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+/** Runs `gnuplot script` in `dir` without a shell; true on success. **/
+bool runGnuplot(const fs::path& dir, const std::string& script) {
+  return finishGnuplot(startGnuplot(dir, script));
 }
 }  // namespace
 
@@ -60,7 +71,7 @@ std::string Figure::addData(const std::string& suffix, const CsvTable& table) {
   return file;
 }
 
-bool Figure::render(const ResultsDir& dir) const {
+Figure::Rendering Figure::start(const ResultsDir& dir) const {
   for (const auto& [file, content] : data_) dir.writeText("figures/" + file, content);
   auto scriptFor = [&](const std::string& output) {
     std::string script;
@@ -78,21 +89,42 @@ bool Figure::render(const ResultsDir& dir) const {
   // gnuplot writes the picture in place: let it write a hidden temporary and rename that,
   // so that an interrupted run never leaves a half-drawn figure under the figure's name.
   const std::string tag = ".tmp." + std::to_string(::getpid());
-  const std::string tmp_png = "." + name_ + ".png" + tag, tmp_gp = "." + name_ + ".gp" + tag;
-  dir.writeText("figures/" + tmp_gp, scriptFor(tmp_png));
-  bool ok = runGnuplot(dir.figuresDir(), tmp_gp);
+  Rendering r;
+  r.tmp_png = "." + name_ + ".png" + tag;
+  r.tmp_gp = "." + name_ + ".gp" + tag;
+  dir.writeText("figures/" + r.tmp_gp, scriptFor(r.tmp_png));
+  r.pid = startGnuplot(dir.figuresDir(), r.tmp_gp);
+  return r;
+}
+
+bool Figure::finish(const ResultsDir& dir, const Rendering& r) const {
+  bool ok = finishGnuplot(r.pid);
   std::error_code ec;
-  fs::remove(dir.figuresDir() / tmp_gp, ec);
+  fs::remove(dir.figuresDir() / r.tmp_gp, ec);
   if (ok) {
     dir.recordFile("figures/" + name_ + ".png");
-    fs::rename(dir.figuresDir() / tmp_png, dir.figuresDir() / (name_ + ".png"), ec);
+    fs::rename(dir.figuresDir() / r.tmp_png, dir.figuresDir() / (name_ + ".png"), ec);
     ok = !ec;
   }
-  fs::remove(dir.figuresDir() / tmp_png, ec);
+  fs::remove(dir.figuresDir() / r.tmp_png, ec);
   if (!ok && !warned_missing.load())
     std::cerr << "polywear: warning: gnuplot failed on "
               << (dir.figuresDir() / (name_ + ".gp")).string() << "\n";
   return ok;
+}
+
+bool Figure::render(const ResultsDir& dir) const {
+  return finish(dir, start(dir));
+}
+
+int renderFigures(const ResultsDir& dir, const std::vector<Figure>& figures) {
+  // Each gnuplot is a process of its own: all of them draw at once.
+  std::vector<Figure::Rendering> started;
+  for (const Figure& f : figures) started.push_back(f.start(dir));
+  int failed = 0;
+  for (std::size_t i = 0; i < figures.size(); ++i)
+    if (!figures[i].finish(dir, started[i])) ++failed;
+  return failed;
 }
 
 int renderFigureScripts(const fs::path& figures_dir) {

@@ -27,12 +27,25 @@ class Figure {
   stderr) if gnuplot is missing or fails; the script and data stay for later. **/
   bool render(const ResultsDir& dir) const;
 
+  /** render() in two halves: start() writes data and script and starts gnuplot, finish()
+  waits for it and puts the picture in place (see renderFigures). **/
+  struct Rendering {
+    int pid = -1;
+    std::string tmp_png, tmp_gp;
+  };
+  Rendering start(const ResultsDir& dir) const;
+  bool finish(const ResultsDir& dir, const Rendering& r) const;
+
  private:
   std::string name_;
   int width_, height_;
   std::vector<std::pair<std::string, std::string>> data_;  // file name, content
   std::string script_;
 };
+
+/** Renders the figures, their gnuplots running side by side; returns the number that
+failed (each with a warning, as render()). **/
+int renderFigures(const ResultsDir& dir, const std::vector<Figure>& figures);
 
 /** Runs gnuplot on every script in a figures folder; returns the number that failed. **/
 int renderFigureScripts(const std::filesystem::path& figures_dir);

@@ -346,6 +346,10 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
     auto append = [&](std::string& out, const std::string& rows) {
       out.append(rows, out.empty() ? 0 : rows.find('\n') + 1, std::string::npos);
     };
+    if (oor_csv.empty()) {
+      oor_csv.reserve(s.oor_rows.size() * history.size());
+      wear_csv.reserve(s.wear_rows.size() * history.size());
+    }
     append(oor_csv, s.oor_rows);
     append(wear_csv, s.wear_rows);
   }
@@ -405,6 +409,7 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
     return;
   }
 
+  std::vector<Figure> drawn;
   // Roughness level per order, one curve per iteration, one panel per wheel.
   {
     Figure fig("roughness_levels", 1100, 800);
@@ -433,7 +438,7 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
     }
     script += "unset multiplot\n";
     fig.setScript(script);
-    fig.render(ctx.results);
+    drawn.push_back(std::move(fig));
   }
   // Initial and final OOR as polar plots around a reference circle.
   {
@@ -468,7 +473,7 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
     }
     script += "unset multiplot\n";
     fig.setScript(script);
-    fig.render(ctx.results);
+    drawn.push_back(std::move(fig));
   }
   // Averaged wear fluctuation per iteration.
   if (history.size() > 1) {
@@ -497,8 +502,9 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
     }
     script += "unset multiplot\n";
     fig.setScript(script);
-    fig.render(ctx.results);
+    drawn.push_back(std::move(fig));
   }
+  renderFigures(ctx.results, drawn);
 }
 
 /** One segment of one iteration: its own system, plug-in objects and settling. **/
