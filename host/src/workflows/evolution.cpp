@@ -233,6 +233,8 @@ struct IterationState {
   /** This iteration's rows of oor_vs_angle.csv and wear_vs_angle.csv, header first,
   rendered once (the tables are written again after every iteration). **/
   mutable std::string oor_rows, wear_rows;
+  /** Order spectra of `oor`, per wheel, computed once (empty: not yet). **/
+  mutable std::array<analysis::OrderSpectrum, 2> spectrum;
 };
 
 Json toJson(const IterationState& s) {
@@ -267,10 +269,12 @@ std::string checkpointName(int i) {
   return buf;
 }
 
-/** Writes every result file from the history (iterations 0..k); the figures only with
-`figures` (the run ended, done or failed). **/
+/** Writes the result files from the history (iterations 0..k): with `figures` (the run
+ended, done or failed) every one, figures included; else the summary, the status and the
+order table and the report, and with `tables` also the angle tables. **/
 void writeResults(RunContext& ctx, const std::vector<IterationState>& history, int max_order,
-                  const Json& status, bool figures) {
+                  const Json& status, bool figures, bool tables = true) {
+  tables = tables || figures;
   const std::size_t M = history.front().oor[0].size();
   const char* wheels[2] = {"left", "right"};
   std::vector<double> orders;
@@ -283,7 +287,9 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
   for (int w = 0; w < 2; ++w) {
     amp[w] = lev[w] = phs[w] = Json::array();
     for (const IterationState& s : history) {
-      const analysis::OrderSpectrum sp = analysis::calcOrderSpectrum(s.oor[w], max_order);
+      if (s.spectrum[w].amplitude.size() != static_cast<std::size_t>(max_order) + 1)
+        s.spectrum[w] = analysis::calcOrderSpectrum(s.oor[w], max_order);
+      const analysis::OrderSpectrum& sp = s.spectrum[w];
       Json a = Json::array(), l = Json::array(), p = Json::array();
       for (int n = 1; n <= max_order; ++n) {
         const double A = sp.amplitude[static_cast<std::size_t>(n)];
@@ -315,46 +321,49 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
   // stopped hard keeps the tables of the iterations it finished; each iteration's rows are
   // rendered once.
   std::string oor_csv, wear_csv;
-  for (const IterationState& s : history) {
-    if (s.oor_rows.empty()) {
-      std::vector<double> it, ang, oor_um, wear, wearf;
-      std::vector<std::string> wh;
-      for (int w = 0; w < 2; ++w)
-        for (std::size_t j = 0; j < M; ++j) {
-          it.push_back(s.iteration);
-          wh.push_back(wheels[w]);
-          ang.push_back(360.0 * static_cast<double>(j) / static_cast<double>(M));
-          oor_um.push_back(s.oor[w][j] * 1e6);
-          wear.push_back(s.wear_average[w].empty() ? NAN : s.wear_average[w][j]);
-          wearf.push_back(s.wear_filtered[w].empty() ? NAN : s.wear_filtered[w][j]);
-        }
-      CsvTable oor_table;
-      oor_table.add("iteration", it)
-          .addText("wheel", wh)
-          .add("angle_deg", ang)
-          .add("oor_um", oor_um);
-      s.oor_rows = oor_table.csv();
-      CsvTable wear_table;
-      wear_table.add("iteration", it)
-          .addText("wheel", wh)
-          .add("angle_deg", ang)
-          .add("wear_depth_m", wear)
-          .add("wear_fluctuation_m", wearf);
-      s.wear_rows = wear_table.csv();
+  if (tables)
+    for (const IterationState& s : history) {
+      if (s.oor_rows.empty()) {
+        std::vector<double> it, ang, oor_um, wear, wearf;
+        std::vector<std::string> wh;
+        for (int w = 0; w < 2; ++w)
+          for (std::size_t j = 0; j < M; ++j) {
+            it.push_back(s.iteration);
+            wh.push_back(wheels[w]);
+            ang.push_back(360.0 * static_cast<double>(j) / static_cast<double>(M));
+            oor_um.push_back(s.oor[w][j] * 1e6);
+            wear.push_back(s.wear_average[w].empty() ? NAN : s.wear_average[w][j]);
+            wearf.push_back(s.wear_filtered[w].empty() ? NAN : s.wear_filtered[w][j]);
+          }
+        CsvTable oor_table;
+        oor_table.add("iteration", it)
+            .addText("wheel", wh)
+            .add("angle_deg", ang)
+            .add("oor_um", oor_um);
+        s.oor_rows = oor_table.csv();
+        CsvTable wear_table;
+        wear_table.add("iteration", it)
+            .addText("wheel", wh)
+            .add("angle_deg", ang)
+            .add("wear_depth_m", wear)
+            .add("wear_fluctuation_m", wearf);
+        s.wear_rows = wear_table.csv();
+      }
+      // The header line once, from the first iteration.
+      auto append = [&](std::string& out, const std::string& rows) {
+        out.append(rows, out.empty() ? 0 : rows.find('\n') + 1, std::string::npos);
+      };
+      if (oor_csv.empty()) {
+        oor_csv.reserve(s.oor_rows.size() * history.size());
+        wear_csv.reserve(s.wear_rows.size() * history.size());
+      }
+      append(oor_csv, s.oor_rows);
+      append(wear_csv, s.wear_rows);
     }
-    // The header line once, from the first iteration.
-    auto append = [&](std::string& out, const std::string& rows) {
-      out.append(rows, out.empty() ? 0 : rows.find('\n') + 1, std::string::npos);
-    };
-    if (oor_csv.empty()) {
-      oor_csv.reserve(s.oor_rows.size() * history.size());
-      wear_csv.reserve(s.wear_rows.size() * history.size());
-    }
-    append(oor_csv, s.oor_rows);
-    append(wear_csv, s.wear_rows);
+  if (tables) {
+    ctx.results.writeText("oor_vs_angle.csv", oor_csv);
+    ctx.results.writeText("wear_vs_angle.csv", wear_csv);
   }
-  ctx.results.writeText("oor_vs_angle.csv", oor_csv);
-  ctx.results.writeText("wear_vs_angle.csv", wear_csv);
 
   // frequency_domain: every derived wear transfer, by the iteration it was derived for.
   {
@@ -629,6 +638,16 @@ void run(RunContext& ctx) {
 
   const double oor_limit_um = e.max_oor_peak_to_peak_um;
   // Stops the run once a wheel's OOR is beyond the limit: after an update, and on resume.
+  // The angle tables grow with every iteration: while the run goes on they are rewritten
+  // at most every two seconds (and at its start and its end); the summary, the status, the
+  // order table and the report after every iteration. Every iteration is in its
+  // checkpoint, which a resumed run and the report read.
+  auto last_tables = std::chrono::steady_clock::now();
+  auto writeIteration = [&] {
+    const bool tables = std::chrono::steady_clock::now() - last_tables >= std::chrono::seconds(2);
+    writeResults(ctx, history, max_order, status, false, tables);
+    if (tables) last_tables = std::chrono::steady_clock::now();
+  };
   auto checkOorLimit = [&]() {
     const IterationState& last = history.back();
     for (int w = 0; w < 2; ++w) {
@@ -798,7 +817,7 @@ void run(RunContext& ctx) {
       next.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       ctx.results.writeJson(checkpointName(i), toJson(next));
       history.push_back(std::move(next));
-      writeResults(ctx, history, max_order, status, false);
+      writeIteration();
       checkOorLimit();
     }
   } else {
@@ -897,7 +916,7 @@ void run(RunContext& ctx) {
       ctx.results.writeJson(checkpointName(i), toJson(next));
       history.push_back(std::move(next));
       ctx.progress.update(i, it_label + " done");
-      writeResults(ctx, history, max_order, status, false);
+      writeIteration();
       checkOorLimit();
     }
   }
