@@ -1,8 +1,9 @@
 // Wall seconds per simulated second of the reference wheelset at 70 km/h with the
 // hertz_fastsim contact and the default integrator, single thread; and the number of
-// force evaluations per simulated second.
+// force evaluations per simulated second. `--equations simbody` runs the same case on
+// Simbody's realisation and integrator instead of the closed-form equations of motion.
 //
-//   bench_model [--contact NAME] [--seconds S] [--speed-kmh V]
+//   bench_model [--contact NAME] [--seconds S] [--speed-kmh V] [--equations closed_form|simbody]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,11 +18,13 @@ using namespace polywear;
 
 int main(int argc, char** argv) {
   std::string contact = "hertz_fastsim";
+  std::string equations = "closed_form";
   double seconds = 2.0, speed = 70.0;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--contact")) contact = argv[i + 1];
     if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--speed-kmh")) speed = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--equations")) equations = argv[i + 1];
   }
   try {
     PluginHost host(pluginSearchPath({}));
@@ -34,7 +37,8 @@ int main(int argc, char** argv) {
       std::fclose(f);
     }
     const Experiment ex = loadExperiment(std::filesystem::path(file), {}, host);
-    const SimulationCase c = simulationCaseFrom(ex.config);
+    SimulationCase c = simulationCaseFrom(ex.config);
+    c.integrator.equations_of_motion = equations;
     auto sys = makeWheelsetSystem(c, host);
     std::vector<double> oor(4096);
     for (std::size_t j = 0; j < oor.size(); ++j)
@@ -47,8 +51,10 @@ int main(int argc, char** argv) {
     sim.advanceTo(seconds, [](const model::StepRecord&, const SimTK::State&) {});
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("reference wheelset, %s, %.0f km/h, integrator %s fixed step %g s\n",
-                contact.c_str(), speed, c.integrator.method.c_str(), c.integrator.fixed_step_s);
+    std::printf("reference wheelset, %s, %.0f km/h, integrator %s fixed step %g s, %s\n",
+                contact.c_str(), speed, c.integrator.method.c_str(), c.integrator.fixed_step_s,
+                sim.usesClosedForm() ? "closed-form equations of motion"
+                                     : "Simbody's realisation and integrator");
     std::printf("simulated %.3f s in %.3f s wall: %.3f wall s per simulated s (target <= 0.5)\n",
                 seconds, wall, wall / seconds);
     std::printf(
