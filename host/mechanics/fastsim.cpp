@@ -489,8 +489,8 @@ double cachedGridPressureIntegral(std::uint32_t nx, std::uint32_t ny) {
 __attribute__((target("avx2"))) void runStripMarchAvx2(StripMarch& march, Sums& s) {
   march.run(s);
 }
-__attribute__((target("avx512f,avx512dq,avx512vl,prefer-vector-width=512"))) void
-runStripMarchAvx512(StripMarch& march, Sums& s) {
+__attribute__((target("avx512f,avx512dq,avx512vl"))) void runStripMarchAvx512(StripMarch& march,
+                                                                              Sums& s) {
   march.run(s);
 }
 #endif
