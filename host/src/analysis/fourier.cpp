@@ -1,6 +1,7 @@
 #include "analysis/fourier.h"
 
 #include <cmath>
+#include <memory>
 
 namespace polywear::analysis {
 
@@ -18,6 +19,14 @@ struct Twiddles {
     }
   }
 };
+
+/** The twiddles of M points, computed once per thread for the last M asked for (the
+analyses take the coefficients of many channels on one grid). **/
+const Twiddles& twiddlesOf(std::size_t M) {
+  thread_local std::unique_ptr<Twiddles> last;
+  if (!last || last->c.size() != M) last = std::make_unique<Twiddles>(M);
+  return *last;
+}
 }  // namespace
 
 std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double>& x,
@@ -25,7 +34,7 @@ std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double
   const std::size_t M = x.size();
   std::vector<std::complex<double>> c(static_cast<std::size_t>(max_order) + 1, 0.0);
   if (M == 0) return c;
-  const Twiddles tw(M);
+  const Twiddles& tw = twiddlesOf(M);
   for (int n = 0; n <= max_order; ++n) {
     // Direct sums with exact angle indices (j·n mod M): for the few tens of orders kept
     // this is as fast as an FFT and the angle carries no accumulated round-off.
@@ -68,7 +77,7 @@ std::vector<double> calcTruncatedSeries(const std::vector<double>& x, int max_or
   const auto c = calcOrderCoefficients(x, max_order);
   std::vector<double> y(M, 0.0);
   if (M == 0) return y;
-  const Twiddles tw(M);
+  const Twiddles& tw = twiddlesOf(M);
   for (int n = 1; n <= max_order; ++n) {
     const std::complex<double> cn =
         c[static_cast<std::size_t>(n)] * (lanczos ? lanczosSigma(n, max_order) : 1.0);
