@@ -173,6 +173,7 @@ void Simulation::stepClosedForm() {
   // order solution propagated, f0 the derivative left from the end of the last step.
   const double h = settings_.fixed_step_s;
   const double t0 = t_;
+  t_start_ = t0;
   const std::size_t n = y_.size();
   y0_.swap(y_);
   f0_.swap(f_);
@@ -198,7 +199,7 @@ void Simulation::stepClosedForm() {
 void Simulation::interpolateClosedForm(double t) {
   // Cubic Hermite between the step's ends (Hairer, Nørsett & Wanner, Solving ODEs I,
   // p. 190), as Simbody reports a time inside a step.
-  const double t0 = t_ - settings_.fixed_step_s;
+  const double t0 = t_start_;
   const double h = t_ - t0, d = (t - t0) / h;
   const double cy1 = d * d * (3 - 2 * d), cy0 = 1 - cy1;
   const double hdd1 = h * d * (d - 1), cf1 = hdd1 * d, cf0 = cf1 - hdd1;

@@ -78,11 +78,11 @@ class Simulation {
   IntegratorSettings settings_;
   std::unique_ptr<SimTK::Integrator> integrator_;
   /** Closed form: the state y at the end of the last step t_ and its derivative f_, the
-  step's start y0_, f0_, stage scratch, the last reported time and whether the last step
+  step's start t_start_, y0_, f0_, stage scratch, the last reported time and whether the last step
   has yet to be reported (a report time fell inside it). **/
   bool closed_form_ = false;
   SimTK::State state_;
-  double t_ = 0.0, t_reported_ = 0.0;
+  double t_ = 0.0, t_start_ = 0.0, t_reported_ = 0.0;
   bool pending_ = false;
   std::vector<double> y_, f_, y0_, f0_, stage_, fa_, fb_, y_report_;
   long long steps_ = 0;
