@@ -1,10 +1,14 @@
-/** @file Runs independent work items on a few threads; results do not depend on how many. **/
+/** @file Runs independent work items on a few threads; results do not depend on how many.
+And a periodic task on a thread of its own. **/
 #pragma once
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstddef>
 #include <exception>
 #include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -41,5 +45,37 @@ inline void parallelFor(std::size_t n, int jobs, const std::function<void(std::s
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
 }
+
+/** Calls fn() at once and then every `period` on a thread of its own (a progress reporter
+polling the work's counters), until stop() or destruction; stop() wakes the thread, so the
+work is never held up by a period's remainder. **/
+class PeriodicTask {
+ public:
+  PeriodicTask(std::chrono::milliseconds period, std::function<void()> fn)
+      : thread_([this, period, fn = std::move(fn)] {
+          std::unique_lock<std::mutex> lock(mutex_);
+          while (running_) {
+            fn();
+            wake_.wait_for(lock, period, [this] { return !running_; });
+          }
+        }) {}
+  ~PeriodicTask() { stop(); }
+  PeriodicTask(const PeriodicTask&) = delete;
+  PeriodicTask& operator=(const PeriodicTask&) = delete;
+  void stop() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      running_ = false;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool running_ = true;
+  std::thread thread_;  // last: started once the members it uses exist
+};
 
 }  // namespace polywear

@@ -7,8 +7,8 @@ multiples of n; random irregularity needs many revolutions before it settles. **
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <thread>
 
+#include "core/parallel.h"
 #include "core/text.h"
 #include "results/figure.h"
 #include "workflows/frf_analysis.h"
@@ -93,38 +93,27 @@ void run(RunContext& ctx) {
   ctx.progress.start("convergence", revolutions);
   std::vector<std::atomic<double>> progress(static_cast<std::size_t>(segments));
   for (auto& p : progress) p = 0.0;
-  std::atomic<bool> running{true};
-  std::thread reporter([&] {
-    while (running) {
-      double d = 0;
-      for (const auto& p : progress) d += std::max(0.0, p.load());
-      ctx.progress.update(d, "revolution " + formatNumber(std::floor(d * 10) / 10) + "/" +
-                                 std::to_string(revolutions));
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    }
+  PeriodicTask reporter(std::chrono::milliseconds(200), [&] {
+    double d = 0;
+    for (const auto& p : progress) d += std::max(0.0, p.load());
+    ctx.progress.update(d, "revolution " + formatNumber(std::floor(d * 10) / 10) + "/" +
+                               std::to_string(revolutions));
   });
-  std::vector<Json> parts;
-  try {
-    parts = runSweep(static_cast<std::size_t>(segments), ctx.options.jobs, [&](std::size_t k) {
-      ProbeOptions o;
-      o.settling_s = s["settling_s"];
-      o.revolutions = before[k + 1] - before[k];
-      o.points = M;
-      o.track_offset_m = before[k] * C;
-      o.prepared_length_m = length;
-      o.per_revolution = true;
-      o.quantities = {ProbeQuantity::Wear};
-      const ProbeOutput out =
-          runWheelsetProbe(c, ctx.plugins, ctx.config["wear"], excitations, o, &progress[k]);
-      return Json{{"left", out.wear_per_revolution[0]}, {"right", out.wear_per_revolution[1]}};
-    });
-  } catch (...) {
-    running = false;
-    reporter.join();
-    throw;
-  }
-  running = false;
-  reporter.join();
+  const std::vector<Json> parts =
+      runSweep(static_cast<std::size_t>(segments), ctx.options.jobs, [&](std::size_t k) {
+        ProbeOptions o;
+        o.settling_s = s["settling_s"];
+        o.revolutions = before[k + 1] - before[k];
+        o.points = M;
+        o.track_offset_m = before[k] * C;
+        o.prepared_length_m = length;
+        o.per_revolution = true;
+        o.quantities = {ProbeQuantity::Wear};
+        const ProbeOutput out =
+            runWheelsetProbe(c, ctx.plugins, ctx.config["wear"], excitations, o, &progress[k]);
+        return Json{{"left", out.wear_per_revolution[0]}, {"right", out.wear_per_revolution[1]}};
+      });
+  reporter.stop();
   ctx.progress.finish();
 
   std::vector<std::vector<double>> per_rev[2];

@@ -731,22 +731,10 @@ void run(RunContext& ctx) {
           [&](double done) { g.progress = done; });
     };
     // Progress of all segments, reported from a thread of its own; joined on every way out.
-    struct Reporter {
-      std::atomic<bool> running{true};
-      std::thread thread;
-      ~Reporter() { stop(); }
-      void stop() {
-        running = false;
-        if (thread.joinable()) thread.join();
-      }
-    } reporter;
-    reporter.thread = std::thread([&] {
-      while (reporter.running) {
-        double p = 0;
-        for (const Segment& g : segs) p += g.progress.load();
-        report(p);
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      }
+    PeriodicTask reporter(std::chrono::milliseconds(200), [&] {
+      double p = 0;
+      for (const Segment& g : segs) p += g.progress.load();
+      report(p);
     });
     parallelFor(segs.size(), ctx.options.jobs, runSegment);
     reporter.stop();
