@@ -13,37 +13,12 @@
 #include "model/vehicle_model.h"
 #include "model/wheelset_system.h"
 #include "plugins/plugin_host.h"
+#include "reference_case.h"
 
 namespace polywear::model {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-VehicleModel referenceModel() {
-  Json m = {{"wheelset", {{"mass_kg", 3562}}},
-            {"primary_suspension",
-             {{"preload_N", 105000},
-              {"stiffness_longitudinal_N_per_m", 3.6e7},
-              {"stiffness_lateral_N_per_m", 4.8e6},
-              {"stiffness_vertical_N_per_m", 2.9e6},
-              {"damping_vertical_N_s_per_m", 4e4}}},
-            {"sleeper",
-             {{"mass_kg", 308},
-              {"ballast_stiffness_vertical_N_per_m", 5.4e8},
-              {"ballast_damping_vertical_N_s_per_m", 1.5e5}}}};
-  Diagnostics d;
-  validateSchema(vehicleModelSchema(), m, "", d, SchemaContext{});
-  EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.items()[0].str());
-  return buildVehicleModel(m);
-}
-
-PeriodicGrid harmonicOor(int order, double amplitude_m, std::size_t n = 4096) {
-  std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i)
-    v[i] =
-        amplitude_m * std::sin(order * 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n));
-  return PeriodicGrid(v);
-}
 
 /** Rail irregularities (vertical and lateral, different per rail) and a varying support:
 every term of the forces is exercised. **/
@@ -69,7 +44,7 @@ std::shared_ptr<TrackInputs> wavyTrack() {
 
 struct Fixture {
   PluginHost host{{MODEL_FIXTURE_DIR}};
-  VehicleModel model = referenceModel();
+  VehicleModel model = buildVehicleModel(fixture::referenceModelJson());
   ContactHandle contact() {
     return host.createContact(Json{{"plugin", "fixture_hertz_linear"}, {"params", Json::object()}});
   }
@@ -80,8 +55,8 @@ struct Fixture {
     run.traction.torque_Nm = 2000.0;
     auto sys = std::make_unique<WheelsetSystem>(model, run, contact(), contact());
     sys->setTrackInputs(wavyTrack());
-    sys->setWheelOor(0, harmonicOor(7, 20e-6));
-    sys->setWheelOor(1, harmonicOor(5, 15e-6));
+    sys->setWheelOor(0, fixture::harmonicOor(7, 20e-6));
+    sys->setWheelOor(1, fixture::harmonicOor(5, 15e-6));
     return sys;
   }
 };
@@ -131,9 +106,9 @@ TEST(ClosedFormDynamics, GivesSimbodysAccelerationsInAnyState) {
     }
     std::printf("trial %d: largest |ydot| %.3g, largest difference %.3g\n", trial, largest, worst);
     for (int i = 0; i < n; ++i)
-      // Round-off of forces of ~1e5 N on masses and inertias of ~1e2..1e3: 1e-12 of the
-      // largest term is far below any physical term and far above double precision.
-      EXPECT_NEAR(ydot[static_cast<std::size_t>(i)], ydot_simbody[i], 1e-12 * largest + 1e-12)
+      // Round-off: measured up to 5e-16 of the largest |ẏ| (GCC and clang alike); a wrong
+      // term would show at 1e-6 and more.
+      EXPECT_NEAR(ydot[static_cast<std::size_t>(i)], ydot_simbody[i], 1e-14 * largest + 1e-14)
           << "trial " << trial << ", ydot[" << i << "] (largest |ydot| " << largest << ")";
   }
 }
@@ -179,15 +154,16 @@ TEST(ClosedFormDynamics, StepsAsSimbodysRungeKuttaMerson) {
       ra.size(), worst_n, n_spread, worst_y, y_spread, worst_yaw);
   EXPECT_GT(n_spread, 1000.0) << "the excitation must make the normal force fluctuate";
   EXPECT_GT(y_spread, 1e-4) << "the lateral release must move the wheelset";
-  // Round-off carried through 1000 steps of a damped system: 1e-9 of the fluctuation.
-  EXPECT_LT(worst_n, 1e-9 * n_spread) << "normal force, N";
-  EXPECT_LT(worst_y, 1e-9 * y_spread) << "lateral displacement, m";
-  EXPECT_LT(worst_yaw, 1e-12) << "yaw, rad";
+  // Round-off carried through 1000 steps of a damped system: measured 3e-13 of the
+  // normal-force fluctuation, 2e-15 of the lateral travel and 4e-18 rad of yaw.
+  EXPECT_LT(worst_n, 1e-11 * n_spread) << "normal force, N";
+  EXPECT_LT(worst_y, 1e-12 * y_spread) << "lateral displacement, m";
+  EXPECT_LT(worst_yaw, 1e-15) << "yaw, rad";
   // The State handed to the callback carries the reported time and coordinates.
   EXPECT_DOUBLE_EQ(a.state().getTime(), b.state().getTime());
   for (int i = 0; i < a.state().getNY(); ++i)
     EXPECT_NEAR(a.state().getY()[i], b.state().getY()[i],
-                1e-9 * (1.0 + std::abs(b.state().getY()[i])));
+                1e-12 * (1.0 + std::abs(b.state().getY()[i])));
 }
 
 }  // namespace

@@ -28,10 +28,13 @@
 #include "plugins/plugin_host.h"
 #include "polywear/mechanics/hertz.h"
 #include "polywear/mechanics/kalker.h"
+#include "reference_case.h"
 #include "support/test_support.h"
 
 namespace polywear::model {
 namespace {
+
+using fixture::harmonicOor;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -166,14 +169,6 @@ TEST(WheelRailKinematics, ARailRisingAtAConstantSlopeOnlyTiltsTheNormal) {
         << "side " << s;
     EXPECT_LT(std::abs(ramp.eta[s]), 1e-3 * slope) << "side " << s;
   }
-}
-
-PeriodicGrid harmonicOor(int order, double amplitude_m, std::size_t n = 4096) {
-  std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i)
-    v[i] =
-        amplitude_m * std::sin(order * 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n));
-  return PeriodicGrid(v);
 }
 
 /** The contact of the left wheel with the crest of the OOR at the contact. **/

@@ -32,14 +32,15 @@ std::string messages(const Diagnostics& d) {
 the schema requires. **/
 Json requiredOnlyModel() {
   const Json ref = readJsonFile(test::modelsDir() / "vehicles" / "reference_wheelset.json");
-  return {{"wheelset", {{"mass_kg", ref["wheelset"]["mass_kg"]}}},
-          {"primary_suspension",
-           {{"preload_N", ref["primary_suspension"]["preload_N"]},
-            {"stiffness_vertical_N_per_m", ref["primary_suspension"]["stiffness_vertical_N_per_m"]}}},
-          {"sleeper",
-           {{"mass_kg", ref["sleeper"]["mass_kg"]},
-            {"ballast_stiffness_vertical_N_per_m",
-             ref["sleeper"]["ballast_stiffness_vertical_N_per_m"]}}}};
+  return {
+      {"wheelset", {{"mass_kg", ref["wheelset"]["mass_kg"]}}},
+      {"primary_suspension",
+       {{"preload_N", ref["primary_suspension"]["preload_N"]},
+        {"stiffness_vertical_N_per_m", ref["primary_suspension"]["stiffness_vertical_N_per_m"]}}},
+      {"sleeper",
+       {{"mass_kg", ref["sleeper"]["mass_kg"]},
+        {"ballast_stiffness_vertical_N_per_m",
+         ref["sleeper"]["ballast_stiffness_vertical_N_per_m"]}}}};
 }
 
 Json validated(Json model) {
@@ -77,10 +78,10 @@ TEST(ModelConfiguration, EveryKeyLeftOutOfAModelFileGetsItsSchemaDefault) {
       const std::string key = leaf.path.substr(leaf.path.rfind('/') + 1);
       EXPECT_EQ(leaf.read(m), file[section][key]) << leaf.path;
     }
-  const std::set<std::string> required = {
-      "/wheelset/mass_kg", "/primary_suspension/preload_N",
-      "/primary_suspension/stiffness_vertical_N_per_m", "/sleeper/mass_kg",
-      "/sleeper/ballast_stiffness_vertical_N_per_m"};
+  const std::set<std::string> required = {"/wheelset/mass_kg", "/primary_suspension/preload_N",
+                                          "/primary_suspension/stiffness_vertical_N_per_m",
+                                          "/sleeper/mass_kg",
+                                          "/sleeper/ballast_stiffness_vertical_N_per_m"};
   EXPECT_EQ(without_default, required);
   EXPECT_DOUBLE_EQ(m.material.shear_modulus_Pa,
                    m.youngs_modulus_Pa / (2.0 * (1.0 + m.material.poisson_ratio)));
@@ -153,7 +154,8 @@ TEST(ModelConfiguration, AModelMayNotSetTheTableLoad) {
   Diagnostics d;
   validateSchema(model::vehicleModelSchema(), file, "/model", d, SchemaContext{});
   ASSERT_EQ(d.size(), 1u) << messages(d);
-  EXPECT_EQ(d.items()[0].where, "/model/wheel_rail_geometry/profiles/contact_point/table_normal_load_N");
+  EXPECT_EQ(d.items()[0].where,
+            "/model/wheel_rail_geometry/profiles/contact_point/table_normal_load_N");
   EXPECT_NE(d.items()[0].message.find("no longer accepted"), std::string::npos);
   EXPECT_NE(d.items()[0].message.find("static wheel load"), std::string::npos);
 }

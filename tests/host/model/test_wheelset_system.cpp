@@ -11,29 +11,15 @@
 #include "model/vehicle_model.h"
 #include "model/wheelset_system.h"
 #include "plugins/plugin_host.h"
+#include "reference_case.h"
 
 namespace polywear::model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using fixture::harmonicOor;
+using fixture::referenceModelJson;
 
-Json referenceModelJson() {
-  Json m = {{"wheelset", {{"mass_kg", 3562}}},
-            {"primary_suspension",
-             {{"preload_N", 105000},
-              {"stiffness_longitudinal_N_per_m", 3.6e7},
-              {"stiffness_lateral_N_per_m", 4.8e6},
-              {"stiffness_vertical_N_per_m", 2.9e6},
-              {"damping_vertical_N_s_per_m", 4e4}}},
-            {"sleeper",
-             {{"mass_kg", 308},
-              {"ballast_stiffness_vertical_N_per_m", 5.4e8},
-              {"ballast_damping_vertical_N_s_per_m", 1.5e5}}}};
-  Diagnostics d;
-  validateSchema(vehicleModelSchema(), m, "", d, SchemaContext{});
-  EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.items()[0].str());
-  return m;
-}
+constexpr double kPi = 3.14159265358979323846;
 
 struct Fixture {
   PluginHost host{{MODEL_FIXTURE_DIR}};
@@ -47,14 +33,6 @@ struct Fixture {
     return std::make_unique<WheelsetSystem>(model, run, contact(), contact());
   }
 };
-
-PeriodicGrid harmonicOor(int order, double amplitude_m, std::size_t n = 4096) {
-  std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i)
-    v[i] =
-        amplitude_m * std::sin(order * 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n));
-  return PeriodicGrid(v);
-}
 
 IntegratorSettings fixedStep(double h) {
   IntegratorSettings s = defaultIntegratorSettings();
