@@ -29,27 +29,54 @@ const Twiddles& twiddlesOf(std::size_t M) {
 }
 }  // namespace
 
+namespace {
+/** c_n of x on M = x.size() > 0 points. Direct sums with exact angle indices (j·n mod M):
+for the few tens of orders kept this is as fast as an FFT and the angle carries no
+accumulated round-off. **/
+std::complex<double> coefficientOf(const std::vector<double>& x, const Twiddles& tw, int n) {
+  const std::size_t M = x.size();
+  long double re = 0, im = 0;
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < M; ++j) {
+    re += x[j] * tw.c[k];
+    im -= x[j] * tw.s[k];
+    k += static_cast<std::size_t>(n);
+    if (k >= M) k %= M;
+  }
+  return {static_cast<double>(2.0L * re / M), static_cast<double>(2.0L * im / M)};
+}
+}  // namespace
+
 std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double>& x,
                                                         int max_order) {
-  const std::size_t M = x.size();
   std::vector<std::complex<double>> c(static_cast<std::size_t>(max_order) + 1, 0.0);
-  if (M == 0) return c;
+  if (x.empty()) return c;
+  const std::size_t M = x.size();
   const Twiddles& tw = twiddlesOf(M);
-  for (int n = 0; n <= max_order; ++n) {
-    // Direct sums with exact angle indices (j·n mod M): for the few tens of orders kept
-    // this is as fast as an FFT and the angle carries no accumulated round-off.
-    long double re = 0, im = 0;
-    std::size_t k = 0;
-    for (std::size_t j = 0; j < M; ++j) {
-      re += x[j] * tw.c[k];
-      im -= x[j] * tw.s[k];
-      k += static_cast<std::size_t>(n);
-      if (k >= M) k %= M;
-    }
-    c[static_cast<std::size_t>(n)] = std::complex<double>(static_cast<double>(2.0L * re / M),
-                                                          static_cast<double>(2.0L * im / M));
+  // Four orders per pass over x: their sums are independent chains that the processor
+  // overlaps, and each is the same sequence of operations as coefficientOf (same bits).
+  int n = 0;
+  for (; n + 3 <= max_order && static_cast<std::size_t>(n + 3) < M; n += 4) {
+    long double re[4] = {0, 0, 0, 0}, im[4] = {0, 0, 0, 0};
+    std::size_t k[4] = {0, 0, 0, 0};
+    for (std::size_t j = 0; j < M; ++j)
+      for (int q = 0; q < 4; ++q) {
+        re[q] += x[j] * tw.c[k[q]];
+        im[q] -= x[j] * tw.s[k[q]];
+        k[q] += static_cast<std::size_t>(n + q);  // n + q < M: one subtraction wraps it
+        if (k[q] >= M) k[q] -= M;
+      }
+    for (int q = 0; q < 4; ++q)
+      c[static_cast<std::size_t>(n + q)] = std::complex<double>(
+          static_cast<double>(2.0L * re[q] / M), static_cast<double>(2.0L * im[q] / M));
   }
+  for (; n <= max_order; ++n) c[static_cast<std::size_t>(n)] = coefficientOf(x, tw, n);
   return c;
+}
+
+std::complex<double> calcOrderCoefficient(const std::vector<double>& x, int order) {
+  if (x.empty()) return 0.0;
+  return coefficientOf(x, twiddlesOf(x.size()), order);
 }
 
 OrderSpectrum calcOrderSpectrum(const std::vector<double>& x, int max_order) {

@@ -15,6 +15,10 @@ A sin(nθ + ϕ) has c_n = A e^{i(ϕ − π/2)}. **/
 std::vector<std::complex<double>> calcOrderCoefficients(const std::vector<double>& x,
                                                         int max_order);
 
+/** c_n of one order alone: the same value as calcOrderCoefficients(x, n)[n], in the time
+of one order. **/
+std::complex<double> calcOrderCoefficient(const std::vector<double>& x, int order);
+
 /** Amplitude and phase of each order of A_n sin(nθ + ϕ_n), n = 1..max_order (index 0 unused). **/
 struct OrderSpectrum {
   std::vector<double> amplitude;  ///< A_n

@@ -221,6 +221,54 @@ double rmsDifferenceUm(const std::vector<double>& a, const std::vector<double>& 
   return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size())) * 1e6;
 }
 
+/** What the frequency-domain loop carries from iteration to iteration. **/
+struct FrequencyDomainState {
+  bool have_transfer = false;
+  WheelsetTransfer transfer;
+  std::vector<double> probe_amplitude_m;  ///< [n − 1]: the amplitude H_n was derived at
+  bool have_track = false;
+  std::array<std::vector<frf::Complex>, 2> track_wear;  ///< [wheel][n], empty: no track
+  std::array<double, 2> track_mean_wear_m = {0.0, 0.0};
+
+  Json toJson(bool derived) const {
+    Json j = {{"transfer_derived", derived},
+              {"anti_phase_derived", transfer.has_anti_phase},
+              {"probe_amplitude_m", probe_amplitude_m}};
+    for (int e = 0; e < 4; ++e) {
+      std::vector<frf::Complex> h(transfer.per_order.size());
+      for (std::size_t n = 0; n < h.size(); ++n)
+        h[n] = transfer.per_order[n][static_cast<std::size_t>(e)];
+      j["transfer"][kTransferEntryNames[e]] = complexJson(h);
+    }
+    if (have_track) {
+      j["track_wear_m"] = {{"left", complexJson(track_wear[0])},
+                           {"right", complexJson(track_wear[1])}};
+      j["track_mean_wear_m"] = {track_mean_wear_m[0], track_mean_wear_m[1]};
+    }
+    return j;
+  }
+  static FrequencyDomainState fromJson(const Json& j) {
+    FrequencyDomainState st;
+    st.have_transfer = true;
+    st.probe_amplitude_m = j["probe_amplitude_m"].get<std::vector<double>>();
+    st.transfer.per_order.assign(st.probe_amplitude_m.size() + 1, {0.0, 0.0, 0.0, 0.0});
+    st.transfer.has_anti_phase = j.value("anti_phase_derived", true);
+    for (int e = 0; e < 4; ++e) {
+      const std::vector<frf::Complex> h = complexFromJson(j["transfer"][kTransferEntryNames[e]]);
+      for (std::size_t n = 0; n < h.size(); ++n)
+        st.transfer.per_order[n][static_cast<std::size_t>(e)] = h[n];
+    }
+    if (j.contains("track_wear_m")) {
+      st.have_track = true;
+      st.track_wear = {complexFromJson(j["track_wear_m"]["left"]),
+                       complexFromJson(j["track_wear_m"]["right"])};
+      st.track_mean_wear_m = {j["track_mean_wear_m"][0].get<double>(),
+                              j["track_mean_wear_m"][1].get<double>()};
+    }
+    return st;
+  }
+};
+
 /** Results of one finished iteration i (i ≥ 1), or the initial state (i = 0). **/
 struct IterationState {
   int iteration = 0;
@@ -373,20 +421,34 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
       if (s.frequency_domain.is_null() || !s.frequency_domain.value("transfer_derived", false))
         continue;
       const Json& fd = s.frequency_domain;
-      for (const char* entry : kTransferEntryNames) {
-        const Json& h = fd["transfer"][entry];
-        for (std::size_t n = 0; n < h["real"].size(); ++n) {
-          const frf::Complex z(h["real"][n].get<double>(), h["imag"][n].get<double>());
+      const FrequencyDomainState st = FrequencyDomainState::fromJson(fd);
+      // The in-phase transfer of each wheel; the anti-phase one and the matrix entries
+      // when the anti-phase probe was run.
+      std::vector<std::pair<std::string, std::function<frf::Complex(std::size_t)>>> entries;
+      const char* wheel_names[2] = {"left", "right"};
+      for (int w = 0; w < 2; ++w)
+        entries.push_back({std::string(wheel_names[w]) + "_in_phase",
+                           [&st, w](std::size_t n) { return st.transfer.inPhase(n, w); }});
+      if (st.transfer.has_anti_phase) {
+        for (int w = 0; w < 2; ++w)
+          entries.push_back({std::string(wheel_names[w]) + "_anti_phase",
+                             [&st, w](std::size_t n) { return st.transfer.antiPhase(n, w); }});
+        for (std::size_t e = 0; e < 4; ++e)
+          entries.push_back({kTransferEntryNames[e],
+                             [&st, e](std::size_t n) { return st.transfer.per_order[n][e]; }});
+      }
+      for (const auto& [entry, value] : entries)
+        for (std::size_t n = 1; n <= st.probe_amplitude_m.size(); ++n) {
+          const frf::Complex z = value(n);
           t_it.push_back(s.iteration);
-          t_ord.push_back(static_cast<double>(n + 1));
+          t_ord.push_back(static_cast<double>(n));
           t_entry.push_back(entry);
-          t_amp.push_back(fd["probe_amplitude_m"][n].get<double>() * 1e6);
+          t_amp.push_back(st.probe_amplitude_m[n - 1] * 1e6);
           t_re.push_back(z.real());
           t_im.push_back(z.imag());
           t_abs.push_back(frf::amplitudeOf(z));
           t_ph.push_back(frf::phaseDegOf(z));
         }
-      }
     }
     if (!t_it.empty()) {
       CsvTable t;
@@ -533,51 +595,6 @@ struct Segment {
 namespace {
 
 using WheelGrids = std::array<std::vector<double>, 2>;
-
-/** What the frequency-domain loop carries from iteration to iteration. **/
-struct FrequencyDomainState {
-  bool have_transfer = false;
-  WheelsetTransfer transfer;
-  std::vector<double> probe_amplitude_m;  ///< [n − 1]: the amplitude H_n was derived at
-  bool have_track = false;
-  std::array<std::vector<frf::Complex>, 2> track_wear;  ///< [wheel][n], empty: no track
-  std::array<double, 2> track_mean_wear_m = {0.0, 0.0};
-
-  Json toJson(bool derived) const {
-    Json j = {{"transfer_derived", derived}, {"probe_amplitude_m", probe_amplitude_m}};
-    for (int e = 0; e < 4; ++e) {
-      std::vector<frf::Complex> h(transfer.per_order.size());
-      for (std::size_t n = 0; n < h.size(); ++n)
-        h[n] = transfer.per_order[n][static_cast<std::size_t>(e)];
-      j["transfer"][kTransferEntryNames[e]] = complexJson(h);
-    }
-    if (have_track) {
-      j["track_wear_m"] = {{"left", complexJson(track_wear[0])},
-                           {"right", complexJson(track_wear[1])}};
-      j["track_mean_wear_m"] = {track_mean_wear_m[0], track_mean_wear_m[1]};
-    }
-    return j;
-  }
-  static FrequencyDomainState fromJson(const Json& j) {
-    FrequencyDomainState st;
-    st.have_transfer = true;
-    st.probe_amplitude_m = j["probe_amplitude_m"].get<std::vector<double>>();
-    st.transfer.per_order.assign(st.probe_amplitude_m.size() + 1, {0.0, 0.0, 0.0, 0.0});
-    for (int e = 0; e < 4; ++e) {
-      const std::vector<frf::Complex> h = complexFromJson(j["transfer"][kTransferEntryNames[e]]);
-      for (std::size_t n = 0; n < h.size(); ++n)
-        st.transfer.per_order[n][static_cast<std::size_t>(e)] = h[n];
-    }
-    if (j.contains("track_wear_m")) {
-      st.have_track = true;
-      st.track_wear = {complexFromJson(j["track_wear_m"]["left"]),
-                       complexFromJson(j["track_wear_m"]["right"])};
-      st.track_mean_wear_m = {j["track_mean_wear_m"][0].get<double>(),
-                              j["track_mean_wear_m"][1].get<double>()};
-    }
-    return st;
-  }
-};
 
 void run(RunContext& ctx) {
   const SimulationCase c = simulationCaseFrom(ctx.config);
@@ -827,14 +844,18 @@ void run(RunContext& ctx) {
                      anti_phase =
                          makeWearProbe(c, ctx.plugins, ctx.config["wear"], "oor_anti_phase", ps);
 
+    using Coefficients = std::array<std::vector<frf::Complex>, 2>;
     // Per order, the mean of the two wheels' amplitudes, not below the floor.
-    auto probeAmplitudes = [&](const WheelGrids& oor) {
-      const analysis::OrderSpectrum l = analysis::calcOrderSpectrum(oor[0], max_order),
-                                    r = analysis::calcOrderSpectrum(oor[1], max_order);
+    auto probeAmplitudes = [&](const Coefficients& oc) {
       std::vector<double> a;
       for (std::size_t n = 1; n <= static_cast<std::size_t>(max_order); ++n)
-        a.push_back(std::max(0.5 * (l.amplitude[n] + r.amplitude[n]), floor_m));
+        a.push_back(std::max(0.5 * (std::abs(oc[0][n]) + std::abs(oc[1][n])), floor_m));
       return a;
+    };
+    // The anti-phase transfer multiplies the half difference of the two wheels' OOR: it is
+    // probed once the wheels differ (wheelset_transfer.h), and at every derivation after.
+    auto needAntiPhase = [&](const Coefficients& oc) {
+      return (st.have_transfer && st.transfer.has_anti_phase) || wheelsDiffer(oc, floor_m);
     };
     auto leftRange = [&](const std::vector<double>& a) {
       if (!st.have_transfer) return true;
@@ -850,10 +871,16 @@ void run(RunContext& ctx) {
       const IterationState& prev = history.back();
       const std::string it_label =
           "iteration " + std::to_string(i) + "/" + std::to_string(iterations);
-      const std::vector<double> amplitudes = probeAmplitudes(prev.oor);
-      const bool derive = leftRange(amplitudes);
+      // The OOR's coefficients, taken once for the amplitudes, the test and the update.
+      const Coefficients oor_c = {analysis::calcOrderCoefficients(prev.oor[0], max_order),
+                                  analysis::calcOrderCoefficients(prev.oor[1], max_order)};
+      const std::vector<double> amplitudes = probeAmplitudes(oor_c);
+      const bool anti = needAntiPhase(oor_c);
+      const bool derive = leftRange(amplitudes) || (anti && !st.transfer.has_anti_phase);
       if (derive) {
-        ctx.progress.update(i - 1, it_label + ": wear transfer, 2 probe runs");
+        const std::size_t probes = anti ? 2 : 1;
+        ctx.progress.update(i - 1, it_label + ": wear transfer, " + std::to_string(probes) +
+                                       (probes == 1 ? " probe run" : " probe runs"));
         frf::MultiOrderSettings ms;
         ms.speed_m_s = c.speed_m_s();
         ms.first_order = 1;
@@ -863,11 +890,12 @@ void run(RunContext& ctx) {
         ms.circumference_m = C;
         std::array<std::vector<frf::FrfPoint>, 2> points;
         guarded(i, i == 1 ? lift_hint : grown_hint, [&] {
-          parallelFor(2, ctx.options.jobs, [&](std::size_t r) {
+          parallelFor(probes, ctx.options.jobs, [&](std::size_t r) {
             points[r] = frf::calcMultiOrderFrf(ms, r == 0 ? in_phase : anti_phase);
           });
         });
-        st.transfer = wheelsetTransferFrom(points[0], points[1]);
+        st.transfer =
+            anti ? wheelsetTransferFrom(points[0], points[1]) : wheelsetTransferInPhase(points[0]);
         st.probe_amplitude_m = amplitudes;
         st.have_transfer = true;
         status["refreshed_iterations"].push_back(i);
@@ -894,7 +922,7 @@ void run(RunContext& ctx) {
       next.iteration = i;
       WheelGrids wear;
       next.oor = updateOorFrequencyDomain(prev.oor, st.transfer, st.track_wear, k, lanczos, &wear,
-                                          &next.wear_filtered);
+                                          &next.wear_filtered, &oor_c);
       for (int w = 0; w < 2; ++w) {
         next.wear_average[w] = wear[w];
         for (double& x : next.wear_average[w]) x += st.track_mean_wear_m[w];

@@ -13,7 +13,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 Complex orderCoefficient(const std::vector<double>& x, int order) {
-  return analysis::calcOrderCoefficients(x, order)[static_cast<std::size_t>(order)];
+  return analysis::calcOrderCoefficient(x, order);
 }
 }  // namespace
 
@@ -71,16 +71,29 @@ std::vector<FrfPoint> calcMultiOrderFrf(const MultiOrderSettings& s, const Probe
     requests.push_back(e);
   }
   const std::vector<ProbeGrids> grids = runner(requests, probe);
+  // The coefficients of every grid, orders 0..last_order, taken once.
+  struct Coefficients {
+    std::vector<Complex> excitation;
+    std::vector<std::vector<Complex>> responses;
+  };
+  std::vector<Coefficients> coeffs;
+  for (const ProbeGrids& g : grids) {
+    Coefficients k;
+    k.excitation = analysis::calcOrderCoefficients(g.excitation, s.last_order);
+    for (const std::vector<double>& r : g.responses)
+      k.responses.push_back(analysis::calcOrderCoefficients(r, s.last_order));
+    coeffs.push_back(std::move(k));
+  }
   std::vector<FrfPoint> points;
   for (int n = s.first_order; n <= s.last_order; ++n) {
     const std::size_t responses = grids.front().responses.size();
+    const std::size_t un = static_cast<std::size_t>(n);
     std::vector<Complex> cross(responses, 0.0);
     double power = 0.0;
-    for (const ProbeGrids& g : grids) {
-      const Complex x = orderCoefficient(g.excitation, n);
+    for (const Coefficients& g : coeffs) {
+      const Complex x = g.excitation[un];
       power += std::norm(x);
-      for (std::size_t k = 0; k < responses; ++k)
-        cross[k] += orderCoefficient(g.responses[k], n) * std::conj(x);
+      for (std::size_t k = 0; k < responses; ++k) cross[k] += g.responses[k][un] * std::conj(x);
     }
     if (power == 0.0)
       throw std::invalid_argument("the excitation has no order " + std::to_string(n));

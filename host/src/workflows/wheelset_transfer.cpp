@@ -1,5 +1,6 @@
 #include "workflows/wheelset_transfer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,14 +37,60 @@ WheelsetTransfer wheelsetTransferFrom(const std::vector<frf::FrfPoint>& in_phase
   return t;
 }
 
+WheelsetTransfer wheelsetTransferInPhase(const std::vector<frf::FrfPoint>& in_phase) {
+  WheelsetTransfer t;
+  t.has_anti_phase = false;
+  t.per_order.assign(in_phase.size() + 1, {0.0, 0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < in_phase.size(); ++i) {
+    const frf::FrfPoint& p = in_phase[i];
+    if (p.order != static_cast<int>(i) + 1 || p.transfer.size() < 2)
+      throw std::invalid_argument("the probe must give both wear parts of orders 1..max_order");
+    const frf::Complex left_in = p.transfer[0] + p.transfer[1],
+                       right_in = p.transfer[0] - p.transfer[1];
+    auto& h = t.per_order[i + 1];
+    h[WheelsetTransfer::LeftLeft] = h[WheelsetTransfer::LeftRight] = 0.5 * left_in;
+    h[WheelsetTransfer::RightLeft] = h[WheelsetTransfer::RightRight] = 0.5 * right_in;
+  }
+  return t;
+}
+
+frf::Complex WheelsetTransfer::inPhase(std::size_t n, int w) const {
+  const auto& h = per_order.at(n);
+  return w == 0 ? h[LeftLeft] + h[LeftRight] : h[RightLeft] + h[RightRight];
+}
+
+frf::Complex WheelsetTransfer::antiPhase(std::size_t n, int w) const {
+  const auto& h = per_order.at(n);
+  return w == 0 ? h[LeftLeft] - h[LeftRight] : h[RightLeft] - h[RightRight];
+}
+
+bool wheelsDiffer(const std::array<std::vector<frf::Complex>, 2>& c, double floor_m) {
+  const std::vector<frf::Complex>&l = c[0], &r = c[1];
+  for (std::size_t n = 1; n < l.size() && n < r.size(); ++n) {
+    const double half_sum = 0.5 * std::abs(l[n] + r[n]), half_diff = 0.5 * std::abs(l[n] - r[n]);
+    if (half_diff > kSameOorTolerance * std::max(half_sum, floor_m)) return true;
+  }
+  return false;
+}
+
 std::vector<double> synthesiseOrders(const std::vector<frf::Complex>& c, std::size_t M) {
   std::vector<double> x(M, 0.0);
+  // cos and sin of the angle index k = n·j mod M (exact, as in calcOrderCoefficients),
+  // taken once per index.
+  std::vector<double> cs(M), sn(M);
+  for (std::size_t k = 0; k < M; ++k) {
+    const double th = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(M);
+    cs[k] = std::cos(th);
+    sn[k] = std::sin(th);
+  }
   for (std::size_t n = 1; n < c.size(); ++n) {
     if (c[n] == frf::Complex(0.0, 0.0)) continue;
+    const std::size_t step = n % M;
+    std::size_t k = 0;
     for (std::size_t j = 0; j < M; ++j) {
-      // Exact angle index n·j mod M, as in calcOrderCoefficients.
-      const double th = 2.0 * kPi * static_cast<double>((n * j) % M) / static_cast<double>(M);
-      x[j] += c[n].real() * std::cos(th) - c[n].imag() * std::sin(th);
+      x[j] += c[n].real() * cs[k] - c[n].imag() * sn[k];
+      k += step;
+      if (k >= M) k -= M;
     }
   }
   return x;
@@ -53,8 +100,18 @@ std::array<std::vector<frf::Complex>, 2> calcModelWear(
     const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
     const std::array<std::vector<frf::Complex>, 2>& track_wear) {
   const int N = transfer.maxOrder();
-  const auto xl = analysis::calcOrderCoefficients(oor[0], N),
-             xr = analysis::calcOrderCoefficients(oor[1], N);
+  return calcModelWearFromCoefficients(
+      {analysis::calcOrderCoefficients(oor[0], N), analysis::calcOrderCoefficients(oor[1], N)},
+      transfer, track_wear);
+}
+
+std::array<std::vector<frf::Complex>, 2> calcModelWearFromCoefficients(
+    const std::array<std::vector<frf::Complex>, 2>& c, const WheelsetTransfer& transfer,
+    const std::array<std::vector<frf::Complex>, 2>& track_wear) {
+  const int N = transfer.maxOrder();
+  if (c[0].size() <= static_cast<std::size_t>(N) || c[1].size() <= static_cast<std::size_t>(N))
+    throw std::invalid_argument("the OOR coefficients do not reach the transfer's orders");
+  const std::vector<frf::Complex>&xl = c[0], &xr = c[1];
   std::array<std::vector<frf::Complex>, 2> w;
   for (int s = 0; s < 2; ++s) w[s].assign(static_cast<std::size_t>(N) + 1, 0.0);
   for (std::size_t n = 1; n <= static_cast<std::size_t>(N); ++n) {
@@ -70,8 +127,11 @@ std::array<std::vector<frf::Complex>, 2> calcModelWear(
 std::array<std::vector<double>, 2> updateOorFrequencyDomain(
     const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
     const std::array<std::vector<frf::Complex>, 2>& track_wear, double k, bool lanczos,
-    std::array<std::vector<double>, 2>* wear, std::array<std::vector<double>, 2>* filtered_wear) {
-  const auto w = calcModelWear(oor, transfer, track_wear);
+    std::array<std::vector<double>, 2>* wear, std::array<std::vector<double>, 2>* filtered_wear,
+    const std::array<std::vector<frf::Complex>, 2>* oor_coefficients) {
+  const auto w = oor_coefficients
+                     ? calcModelWearFromCoefficients(*oor_coefficients, transfer, track_wear)
+                     : calcModelWear(oor, transfer, track_wear);
   std::array<std::vector<double>, 2> next;
   for (int s = 0; s < 2; ++s) {
     const std::vector<double> grid = synthesiseOrders(w[s], oor[s].size());

@@ -8,7 +8,12 @@ the two wheels is linear in their OOR,
 (c_n coefficients of analysis/fourier.h; E the wear the track causes on round wheels),
 and one iteration is X_n ← X_n − k W_n with the truncation of the time-domain loop. The
 2×2 matrix of each order comes from two multi-order probes of wear_frf: the OOR the same
-on both wheels (kind `oor`) and in anti-phase (kind `oor_anti_phase`). **/
+on both wheels (kind `oor`) and in anti-phase (kind `oor_anti_phase`). With the half sum
+S_n = (X_L,n + X_R,n)/2 and the half difference D_n = (X_L,n − X_R,n)/2 the wear is
+
+    W_L,n = (H_LL,n + H_LR,n) S_n + (H_LL,n − H_LR,n) D_n + E_L,n   (right: H_RL, H_RR),
+
+so while the two wheels carry the same OOR (D = 0) the in-phase probe alone gives it. **/
 #pragma once
 
 #include <array>
@@ -24,7 +29,15 @@ struct WheelsetTransfer {
   enum Entry { LeftLeft = 0, LeftRight = 1, RightLeft = 2, RightRight = 3 };
   /** [n][Entry]: wear of the first wheel per OOR of the second, dimensionless. **/
   std::vector<std::array<frf::Complex, 4>> per_order;
+  /** false: only the in-phase probe was run. per_order then holds H_LL = H_LR =
+  (H_LL + H_LR)/2 and H_RL = H_RR likewise, the matrix whose anti-phase part is zero, which
+  is exact for wheels with the same OOR and leaves out the wear of their difference. **/
+  bool has_anti_phase = true;
   int maxOrder() const { return static_cast<int>(per_order.size()) - 1; }
+  /** The wear of wheel w (0 left, 1 right) per OOR X on both wheels (in phase) or X on the
+  left and −X on the right (anti-phase): H_wL ± H_wR. **/
+  frf::Complex inPhase(std::size_t n, int w) const;
+  frf::Complex antiPhase(std::size_t n, int w) const;
 };
 
 /** The matrix of every order from the in-phase and anti-phase points of
@@ -36,6 +49,20 @@ entries. The points must cover orders 1..max_order in increasing order. **/
 WheelsetTransfer wheelsetTransferFrom(const std::vector<frf::FrfPoint>& in_phase,
                                       const std::vector<frf::FrfPoint>& anti_phase);
 
+/** The transfer from the in-phase points alone (has_anti_phase false), for wheels that
+carry the same OOR. **/
+WheelsetTransfer wheelsetTransferInPhase(const std::vector<frf::FrfPoint>& in_phase);
+
+/** Relative size of the half difference D_n of the two wheels' OOR below which they
+count as carrying the same OOR (wheelsDiffer). Round-off in a mirror-symmetric run stays
+near 1e-16; a measured or a worn difference is many orders of magnitude above it. **/
+constexpr double kSameOorTolerance = 1e-9;
+
+/** Whether the OOR of the two wheels differ in any order (coefficients c_n of
+analysis::calcOrderCoefficients, index 0 ignored): |D_n| above kSameOorTolerance ·
+max(|S_n|, floor_m). Only then does the anti-phase transfer enter the wear. **/
+bool wheelsDiffer(const std::array<std::vector<frf::Complex>, 2>& oor_coefficients, double floor_m);
+
 /** Grid of M uniform angles of the series Σ_n Re(c_n e^{inθ}) for n = 1..c.size()−1. **/
 std::vector<double> synthesiseOrders(const std::vector<frf::Complex>& c, std::size_t M);
 
@@ -45,14 +72,21 @@ std::array<std::vector<frf::Complex>, 2> calcModelWear(
     const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
     const std::array<std::vector<frf::Complex>, 2>& track_wear);
 
+/** The same from the OOR's coefficients c_0..c_K (K ≥ the transfer's max order). **/
+std::array<std::vector<frf::Complex>, 2> calcModelWearFromCoefficients(
+    const std::array<std::vector<frf::Complex>, 2>& oor_coefficients,
+    const WheelsetTransfer& transfer, const std::array<std::vector<frf::Complex>, 2>& track_wear);
+
 /** One frequency-domain update of both wheels: the model wear synthesised on the grid
 and handed to analysis::updateOor, so that amplification, truncation and Lanczos factors
 are those of the time-domain loop. `wear` (if not null) receives the synthesised wear,
-`filtered_wear` the truncated one that was removed. **/
+`filtered_wear` the truncated one that was removed; `oor_coefficients`, if given, are
+those of `oor` (orders 0..max order at least), taken by the caller. **/
 std::array<std::vector<double>, 2> updateOorFrequencyDomain(
     const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
     const std::array<std::vector<frf::Complex>, 2>& track_wear, double amplification, bool lanczos,
     std::array<std::vector<double>, 2>* wear = nullptr,
-    std::array<std::vector<double>, 2>* filtered_wear = nullptr);
+    std::array<std::vector<double>, 2>* filtered_wear = nullptr,
+    const std::array<std::vector<frf::Complex>, 2>* oor_coefficients = nullptr);
 
 }  // namespace polywear

@@ -29,6 +29,31 @@ TEST(Fourier, OrderSpectrumReadsAmplitudeAndPhaseOfSines) {
     EXPECT_LT(s.amplitude[static_cast<std::size_t>(n)], 1e-12) << n;
 }
 
+// The coefficients of all orders at once (four orders per pass over the grid) and of one
+// order alone are the same sums: equal bit for bit, for every order and for a number of
+// orders that is not a multiple of four; and the values are those of the sines (closed
+// form c_n = A e^{i(ϕ − π/2)}).
+TEST(Fourier, OneOrderAloneEqualsItsCoefficientAmongAllOrders) {
+  const auto x = sampled(1000, [](double t) {
+    return 0.2 + std::sin(3 * t + 0.4) + 0.25 * std::sin(37 * t - 1.0) + 0.1 * std::cos(41 * t);
+  });
+  for (int max_order : {0, 3, 41, 42}) {
+    const auto all = calcOrderCoefficients(x, max_order);
+    ASSERT_EQ(all.size(), static_cast<std::size_t>(max_order) + 1);
+    for (int n = 0; n <= max_order; ++n) {
+      const std::complex<double> one = calcOrderCoefficient(x, n);
+      EXPECT_EQ(one.real(), all[static_cast<std::size_t>(n)].real()) << max_order << " " << n;
+      EXPECT_EQ(one.imag(), all[static_cast<std::size_t>(n)].imag()) << max_order << " " << n;
+    }
+  }
+  const auto c = calcOrderCoefficients(x, 42);
+  EXPECT_NEAR(std::abs(c[3] - std::polar(1.0, 0.4 - kPi / 2)), 0.0, 1e-13);
+  EXPECT_NEAR(std::abs(c[37] - std::polar(0.25, -1.0 - kPi / 2)), 0.0, 1e-13);
+  EXPECT_NEAR(std::abs(c[41] - std::complex<double>(0.1, 0.0)), 0.0, 1e-13);
+  EXPECT_NEAR(c[0].real(), 0.4, 1e-13);
+  EXPECT_NEAR(std::abs(c[42]), 0.0, 1e-13);
+}
+
 TEST(Fourier, TruncatedSeriesKeepsLowOrdersRemovesHighOrdersAndTheMean) {
   auto low = [](double t) { return 1e-9 * (std::sin(3 * t) + 0.3 * std::cos(40 * t + 1.0)); };
   auto high = [](double t) { return 1e-9 * (0.7 * std::sin(41 * t) + 0.2 * std::cos(200 * t)); };

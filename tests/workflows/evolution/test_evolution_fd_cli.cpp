@@ -80,6 +80,18 @@ TEST(EvolutionFrequencyDomain, ShortRunWritesTheOutputsOfTheLoopAndItsOwn) {
   const Json cp = readJsonFile(out / "checkpoint" / "iteration_00003.json");
   ASSERT_TRUE(cp.contains("frequency_domain"));
   EXPECT_EQ(cp["frequency_domain"]["transfer"]["left_right"]["real"].size(), 20u);
+  // Both wheels start with the same OOR: iteration 1 runs the in-phase probe alone. The
+  // rail harmonic on the left rail wears the left wheel only, so from iteration 2 on the
+  // wheels differ and the anti-phase probe is run as well.
+  EXPECT_FALSE(readJsonFile(out / "checkpoint" /
+                            "iteration_00001.json")["frequency_domain"]["anti_phase_derived"]
+                   .get<bool>());
+  EXPECT_TRUE(cp["frequency_domain"]["anti_phase_derived"].get<bool>());
+  const std::string transfer = test::readFile(out / "wear_transfer.csv");
+  EXPECT_NE(transfer.find("\n1,1,left_in_phase,"), std::string::npos);
+  EXPECT_EQ(transfer.find("\n1,1,left_anti_phase,"), std::string::npos);
+  EXPECT_NE(transfer.find("\n3,1,left_anti_phase,"), std::string::npos);
+  EXPECT_NE(transfer.find("\n3,1,right_left,"), std::string::npos);
   // The track (a rail harmonic on the left rail only) wears order 13 of the round wheels.
   const Json& e = cp["frequency_domain"]["track_wear_m"];
   const double l13 =
@@ -89,13 +101,15 @@ TEST(EvolutionFrequencyDomain, ShortRunWritesTheOutputsOfTheLoopAndItsOwn) {
   EXPECT_GT(l13, 10.0 * l12);
 }
 
-TEST(EvolutionFrequencyDomain, ResumeFromACheckpointEndsBitForBitAndIndependentOfJobs) {
-  // The transfer and the track wear come back from the checkpoint of iteration 1: with
-  // the default refresh factor and track_wear = first_iteration iterations 2 and 3 use
-  // them without a new simulation.
+/** Runs the short case with the settings `variant` added, in one go and resumed after
+iteration 1, and compares the files; `anti_phase`: whether iteration 1 ran the anti-phase
+probe. **/
+void resumeEndsBitForBit(const std::vector<std::string>& variant, bool anti_phase) {
+  SCOPED_TRACE(variant.front());
   test::TempDir dir("evo_fd_resume");
-  const std::vector<std::string> sets = {"evolution.frequency_domain.refresh_factor=3",
-                                         "evolution.frequency_domain.track_wear=first_iteration"};
+  std::vector<std::string> sets = {"evolution.frequency_domain.refresh_factor=3",
+                                   "evolution.frequency_domain.track_wear=first_iteration"};
+  sets.insert(sets.end(), variant.begin(), variant.end());
   test::writeFile(dir / "short.json", kShort);
   auto args = [&](const std::string& out, const std::string& jobs) {
     std::vector<std::string> a = {
@@ -112,6 +126,10 @@ TEST(EvolutionFrequencyDomain, ResumeFromACheckpointEndsBitForBitAndIndependentO
   ASSERT_EQ(test::runPolywear(args(full.string(), "1"), env).exit_status, 0);
   const Json sf = readJsonFile(full / "summary.json");
   ASSERT_EQ(sf["refreshed_iterations"], Json::array({1})) << "a refresh would hide the restore";
+  EXPECT_EQ(readJsonFile(full / "checkpoint" /
+                         "iteration_00003.json")["frequency_domain"]["anti_phase_derived"]
+                .get<bool>(),
+            anti_phase);
   fs::copy(full, part, fs::copy_options::recursive);
   // What iterations 2 and 3 wrote is gone, so the files compared below are written anew.
   for (const char* f :
@@ -138,6 +156,19 @@ TEST(EvolutionFrequencyDomain, ResumeFromACheckpointEndsBitForBitAndIndependentO
   sp.erase("wall_time_s");
   sf2.erase("wall_time_s");
   EXPECT_EQ(sf2, sp);
+}
+
+TEST(EvolutionFrequencyDomain, ResumeFromACheckpointEndsBitForBitAndIndependentOfJobs) {
+  // The transfer and the track wear come back from the checkpoint of iteration 1: with
+  // the default refresh factor and track_wear = first_iteration iterations 2 and 3 use
+  // them without a new simulation. Twice: the OOR on the left wheel alone (the wheels
+  // differ from the start: both probes in iteration 1), and the rail harmonic on both
+  // rails (the wheels stay the same: the in-phase probe alone).
+  // (The round right wheel's orders move more than threefold relative to the mean
+  // amplitude they are probed at; a larger refresh factor keeps iteration 1's transfer.)
+  resumeEndsBitForBit(
+      {"excitations.0.params.wheel=left", "evolution.frequency_domain.refresh_factor=100"}, true);
+  resumeEndsBitForBit({"excitations.1.params.rail=both"}, false);
 }
 
 }  // namespace

@@ -152,5 +152,65 @@ TEST(FrequencyDomainEvolution, InAndAntiPhaseProbesSeparateAllFourEntries) {
           << "order " << n << " entry " << e;
 }
 
+// Wheels with the same OOR: the in-phase probe alone gives their wear exactly, whatever
+// the anti-phase transfer is (it multiplies a zero difference). Closed form: the recursion
+// of the first test with H = H_LL + H_LR.
+TEST(FrequencyDomainEvolution, TheInPhaseProbeAloneEvolvesWheelsWithTheSameOor) {
+  auto H = [](int n) -> std::array<Complex, 4> {
+    return {Complex(1e-7 * n, -2e-8), Complex(-3e-8, 1e-8 * n), Complex(5e-9 * n, 4e-8),
+            Complex(2e-8, -1e-7 / n)};
+  };
+  frf::MultiOrderSettings ms;
+  ms.speed_m_s = 20.0;
+  ms.first_order = 1;
+  ms.last_order = kN;
+  ms.amplitude_m = 1e-6;
+  ms.seed = 3;
+  ms.circumference_m = 3.0;
+  const WheelsetTransfer t =
+      wheelsetTransferInPhase(frf::calcMultiOrderFrf(ms, syntheticProbe(H, false)));
+  EXPECT_FALSE(t.has_anti_phase);
+  ASSERT_EQ(t.maxOrder(), kN);
+  for (int n = 1; n <= kN; ++n) {
+    EXPECT_NEAR(std::abs(t.inPhase(n, 0) - (H(n)[0] + H(n)[1])), 0.0, 1e-12 * std::abs(H(n)[0]));
+    EXPECT_NEAR(std::abs(t.inPhase(n, 1) - (H(n)[2] + H(n)[3])), 0.0, 1e-12 * std::abs(H(n)[2]));
+    EXPECT_EQ(t.antiPhase(n, 0), Complex(0.0, 0.0));
+    EXPECT_EQ(t.antiPhase(n, 1), Complex(0.0, 0.0));
+  }
+  const std::vector<double> x0 = plus(harmonic(2, 2e-6, 0.4), harmonic(7, 1e-6, -1.0));
+  std::array<std::vector<double>, 2> x = {x0, x0};
+  const double k = 1e6;
+  x = updateOorFrequencyDomain(x, t, {}, k, false);
+  const auto c0 = analysis::calcOrderCoefficients(x0, kN);
+  for (int w = 0; w < 2; ++w) {
+    const auto c = analysis::calcOrderCoefficients(x[w], kN);
+    for (int n : {2, 7}) {
+      const Complex h = w == 0 ? H(n)[0] + H(n)[1] : H(n)[2] + H(n)[3];
+      EXPECT_NEAR(std::abs(c[n] - (1.0 - k * h) * c0[n]), 0.0, 1e-12 * std::abs(c0[n]))
+          << "wheel " << w << " order " << n;
+    }
+  }
+}
+
+// The test that decides whether the anti-phase probe is needed: identical wheels and
+// round-off far below the tolerance count as the same OOR; a difference of 1e-6 of an
+// order (or of the floor, for an order that is absent) does not.
+TEST(FrequencyDomainEvolution, WheelsDifferOnlyBeyondRoundOff) {
+  const std::vector<double> x = plus(harmonic(3, 2e-6, 0.4), harmonic(5, 1e-6, -1.0));
+  auto coeffs = [](const std::vector<double>& l, const std::vector<double>& r) {
+    return std::array<std::vector<Complex>, 2>{analysis::calcOrderCoefficients(l, kN),
+                                               analysis::calcOrderCoefficients(r, kN)};
+  };
+  const double floor_m = 0.1e-6;
+  EXPECT_FALSE(wheelsDiffer(coeffs(x, x), floor_m));
+  std::vector<double> rounded = x;
+  for (std::size_t j = 0; j < kM; ++j)
+    rounded[j] *= 1.0 + 1e-15 * std::sin(0.37 * static_cast<double>(j));
+  EXPECT_FALSE(wheelsDiffer(coeffs(x, rounded), floor_m));
+  EXPECT_TRUE(wheelsDiffer(coeffs(x, plus(x, harmonic(5, 1e-12, 0.0))), floor_m));
+  EXPECT_TRUE(wheelsDiffer(coeffs(x, plus(x, harmonic(8, 1e-15, 0.0))), floor_m));
+  EXPECT_FALSE(wheelsDiffer(coeffs(x, plus(x, harmonic(8, 1e-18, 0.0))), floor_m));
+}
+
 }  // namespace
 }  // namespace polywear
