@@ -52,11 +52,22 @@ int main(int argc, char** argv) {
       const double t = runOnce(host, std::nullopt, {"evolution.method=time_domain"}, jobs, &loop_t);
       const double f =
           runOnce(host, std::nullopt, {"evolution.method=frequency_domain"}, jobs, &loop_f);
+      // One figure a line, "what: NUMBER unit", as bench/compare_with.sh reads them.
+      std::printf("default experiment, --jobs %d, time domain, whole run with figures: %.2f s\n",
+                  jobs, t);
       std::printf(
-          "default experiment, --jobs %d: time_domain %.2f s, frequency_domain %.2f s, ratio "
-          "%.1f (whole run, figures included); iterations alone %.2f s and %.3f s, ratio %.1f "
-          "(target: >= 20)\n",
-          jobs, t, f, t / f, loop_t, loop_f, loop_t / loop_f);
+          "default experiment, --jobs %d, frequency domain, whole run with figures: %.2f s "
+          "(%.1f times faster)\n",
+          jobs, f, t / f);
+      std::printf("default experiment, --jobs %d, time domain, iterations alone: %.3f s\n", jobs,
+                  loop_t);
+      std::printf("default experiment, --jobs %d, frequency domain, iterations alone: %.3f s\n",
+                  jobs, loop_f);
+      // A ratio, not a time: written so that compare_with.sh does not take it for a figure.
+      std::printf(
+          "default experiment, --jobs %d, iterations alone: the frequency domain %.1f times "
+          "faster (target: >= 20)\n",
+          jobs, loop_t / loop_f);
       std::fflush(stdout);
     }
     if (methods_only) return 0;

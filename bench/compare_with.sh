@@ -18,7 +18,11 @@
 # other work only ever adds time (every figure printed so far is a time or a count).
 # Programs built on Google Benchmark (bench_contact, ...) report the CPU time of each
 # case; the plain programs (bench_model, bench_evolution, ...) report every output line
-# of the form "text: NUMBER unit ...", named by its text (numbers in the text shown as #).
+# of the form "text: NUMBER unit ...", named by its text (numbers in the text shown as #,
+# but for the value of --jobs). The figure is the number after the last ": " that one
+# follows, so a remark such as "(target: >= 20)" may come after it. A figure that only
+# one build prints shows "-" for the other; a build that prints none is reported and the
+# comparison goes on.
 # Both builds get the same options: Google Benchmark flags only, and for a plain program
 # the words in $COMPARE_ARGS_<bench> (e.g. COMPARE_ARGS_bench_model="--seconds 1"), so
 # options that the older program does not know are not passed unless asked for.
@@ -145,19 +149,32 @@ run_once() {
       args=()
     fi
     "$bin" "${args[@]}" 2>/dev/null | awk '
+      function hashed(text) { gsub(/-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?/, "#", text); return text }
       {
-        i = 0; for (k = length($0); k > 0; --k) if (substr($0, k, 2) == ": ") { i = k; break }
+        # The last ": " that a number follows (a remark such as "(target: >= 20)" may come
+        # after the figure).
+        i = 0
+        for (k = length($0); k > 0; --k)
+          if (substr($0, k, 2) == ": " && match(substr($0, k + 2), /^-?[0-9.]+([eE][-+]?[0-9]+)?/)) {
+            i = k; break
+          }
         if (!i) next
         head = substr($0, 1, i - 1); tail = substr($0, i + 2)
         if (!match(tail, /^-?[0-9.]+([eE][-+]?[0-9]+)?/)) next
         value = substr(tail, 1, RLENGTH); rest = substr(tail, RLENGTH + 1)
         sub(/^ +/, "", rest); sub(/[;,(].*$/, "", rest); sub(/ +$/, "", rest); unit = rest
-        gsub(/-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?/, "#", head)
+        # Numbers in the text become #, but for the value of --jobs: it names the figure.
+        named = ""
+        while (match(head, /--jobs [0-9]+/)) {
+          named = named hashed(substr(head, 1, RSTART - 1)) substr(head, RSTART, RLENGTH)
+          head = substr(head, RSTART + RLENGTH)
+        }
+        head = named hashed(head)
         if (length(head) > 70) head = "…" substr(head, length(head) - 68)
         printf "%s\t%s\t%s\n", head, value, unit
       }' >"$out"
   fi
-  [[ -s "$out" ]] || { log "$bin printed no figure"; exit 1; }
+  [[ -s "$out" ]] || log "$bin printed no figure that this script reads"
 }
 
 for bench in "${benches[@]}"; do
@@ -174,6 +191,7 @@ for bench in "${benches[@]}"; do
     awk -F'\t' -v s=old '{ printf "%s\t%d\t%s\t%s\t%s\n", s, NR, $1, $2, $3 }' "$tmp/o" >>"$tmp/$bench.all"
     awk -F'\t' -v s=new '{ printf "%s\t%d\t%s\t%s\t%s\n", s, NR, $1, $2, $3 }' "$tmp/n" >>"$tmp/$bench.all"
   done
+  [[ -s "$tmp/$bench.all" ]] || { log "neither build of $bench printed a figure"; exit 1; }
   echo
   echo "$bench: $short against $label_new, $rounds alternating rounds, $statistic of each figure"
   awk -F'\t' -v old="$short" -v new="$label_new" -v statistic="$statistic" '
@@ -189,13 +207,13 @@ for bench in "${benches[@]}"; do
       vals[$1, key] = vals[$1, key] " " $4; unit[key] = $5
     }
     END {
-      printf "  %-72s %14s %14s %9s\n", "figure (unit)", old, new, old "/" new
+      printf "  %-78s %14s %14s %9s\n", "figure (unit)", old, new, old "/" new
       for (c = 1; c <= count; ++c) {
         k = names[c]
         o = (("old", k) in vals) ? median(vals["old", k]) : ""
         n = (("new", k) in vals) ? median(vals["new", k]) : ""
         ratio = (o != "" && n != "" && n + 0 != 0) ? sprintf("%8.2fx", o / n) : "        -"
-        printf "  %-72s %14s %14s %9s\n", unit[k] == "" ? k : k " (" unit[k] ")", o == "" ? "-" : sprintf("%.4g", o),
+        printf "  %-78s %14s %14s %9s\n", unit[k] == "" ? k : k " (" unit[k] ")", o == "" ? "-" : sprintf("%.4g", o),
                n == "" ? "-" : sprintf("%.4g", n), ratio
       }
     }' "$tmp/$bench.all"
