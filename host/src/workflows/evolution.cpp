@@ -67,6 +67,7 @@ struct EvolutionSettings {
     int probe_revolutions{};
     double probe_settling_revolutions{};
     std::string track_wear;
+    std::string anti_phase_probe;
   } frequency_domain;
 };
 
@@ -161,6 +162,15 @@ const ParameterTable<EvolutionSettings>& evolutionParameters() {
             "each_iteration: the wear of the track on round wheels simulated for every "
             "iteration's realisation (as the time-domain loop draws them); first_iteration: that "
             "of iteration 1 stands for all (a track that is the same in every iteration)");
+    fd.add("anti_phase_probe", &F::anti_phase_probe)
+        .keyword("enum", Json::array({"when_wheels_differ", "always"}))
+        .def("when_wheels_differ")
+        .describe(
+            "when_wheels_differ: the anti-phase probe is run once the two wheels' OOR differ "
+            "(beyond 1e-9 of an order) and from then on; while they are the same the in-phase "
+            "probe alone gives their wear exactly (METHOD §3.1). always: both probes at every "
+            "derivation, so that the transfer of an anti-symmetric OOR is known (and grows a "
+            "round-off difference where it is unstable, as the time-domain loop does)");
     t.section("frequency_domain", &P::frequency_domain, fd);
     return t;
   }();
@@ -853,9 +863,12 @@ void run(RunContext& ctx) {
       return a;
     };
     // The anti-phase transfer multiplies the half difference of the two wheels' OOR: it is
-    // probed once the wheels differ (wheelset_transfer.h), and at every derivation after.
+    // probed once the wheels differ (wheelset_transfer.h), and at every derivation after;
+    // or always, if asked.
+    const bool anti_always = f.anti_phase_probe == "always";
     auto needAntiPhase = [&](const Coefficients& oc) {
-      return (st.have_transfer && st.transfer.has_anti_phase) || wheelsDiffer(oc, floor_m);
+      return anti_always || (st.have_transfer && st.transfer.has_anti_phase) ||
+             wheelsDiffer(oc, floor_m);
     };
     auto leftRange = [&](const std::vector<double>& a) {
       if (!st.have_transfer) return true;

@@ -29,9 +29,10 @@ struct WheelsetTransfer {
   enum Entry { LeftLeft = 0, LeftRight = 1, RightLeft = 2, RightRight = 3 };
   /** [n][Entry]: wear of the first wheel per OOR of the second, dimensionless. **/
   std::vector<std::array<frf::Complex, 4>> per_order;
-  /** false: only the in-phase probe was run. per_order then holds H_LL = H_LR =
-  (H_LL + H_LR)/2 and H_RL = H_RR likewise, the matrix whose anti-phase part is zero, which
-  is exact for wheels with the same OOR and leaves out the wear of their difference. **/
+  /** false: only the in-phase probe was run. per_order then holds H_LL and H_LR both
+  equal to half the in-phase transfer H_LL + H_LR (and the right wheel's likewise): the
+  matrix whose anti-phase part is zero, which is exact for wheels with the same OOR and
+  leaves out the wear of their difference. **/
   bool has_anti_phase = true;
   int maxOrder() const { return static_cast<int>(per_order.size()) - 1; }
   /** The wear of wheel w (0 left, 1 right) per OOR X on both wheels (in phase) or X on the
@@ -54,8 +55,10 @@ carry the same OOR. **/
 WheelsetTransfer wheelsetTransferInPhase(const std::vector<frf::FrfPoint>& in_phase);
 
 /** Relative size of the half difference D_n of the two wheels' OOR below which they
-count as carrying the same OOR (wheelsDiffer). Round-off in a mirror-symmetric run stays
-near 1e-16; a measured or a worn difference is many orders of magnitude above it. **/
+count as carrying the same OOR (wheelsDiffer). The model's left and right arithmetic is
+not mirror-exact: on the default case the in-phase probe wears the two wheels apart by
+about 4e-12 of an order per iteration (3e-11 after ten iterations), far below this; a
+measured or a worn difference is many orders of magnitude above it. **/
 constexpr double kSameOorTolerance = 1e-9;
 
 /** Whether the OOR of the two wheels differ in any order (coefficients c_n of

@@ -42,8 +42,9 @@ TEST(EvolutionFrequencyDomain, BadKeysExitWithStatus2AndTheirPaths) {
        "/evolution/frequency_domain/min_probe_amplitude_um"},
       {"evolution.frequency_domain.probe_revolutions=0",
        "/evolution/frequency_domain/probe_revolutions"},
-      {"evolution.frequency_domain.track_wear=sometimes",
-       "/evolution/frequency_domain/track_wear"}};
+      {"evolution.frequency_domain.track_wear=sometimes", "/evolution/frequency_domain/track_wear"},
+      {"evolution.frequency_domain.anti_phase_probe=never",
+       "/evolution/frequency_domain/anti_phase_probe"}};
   for (const auto& [set, path] : cases) {
     const auto r = runShort(dir.path(), {set});
     EXPECT_EQ(r.exit_status, 2) << set << "\n" << r.err;
@@ -99,6 +100,42 @@ TEST(EvolutionFrequencyDomain, ShortRunWritesTheOutputsOfTheLoopAndItsOwn) {
   const double l12 =
       std::hypot(e["left"]["real"][11].get<double>(), e["left"]["imag"][11].get<double>());
   EXPECT_GT(l13, 10.0 * l12);
+}
+
+TEST(EvolutionFrequencyDomain, AntiPhaseProbeAlwaysRunsBothProbesForTheSameOor) {
+  // The wheels start with the same OOR and the rail harmonic lies under both rails, so
+  // they stay the same: by default the in-phase probe alone; with `always` both, and the
+  // model wear of wheels with the same OOR is the same either way (the anti-phase
+  // transfer multiplies their zero difference), to round-off. Verification of the
+  // identity, not only a regression guard.
+  test::TempDir dir("evo_fd_always");
+  const std::vector<std::string> base = {"excitations.1.params.rail=both",
+                                         "evolution.frequency_domain.refresh_factor=100"};
+  Json first[2];
+  for (int always = 0; always < 2; ++always) {
+    std::vector<std::string> sets = base;
+    if (always) sets.push_back("evolution.frequency_domain.anti_phase_probe=always");
+    fs::remove_all(dir / "out");
+    const auto r = runShort(dir.path(), sets);
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    first[always] = readJsonFile(dir / "out" / "checkpoint" / "iteration_00001.json");
+    EXPECT_EQ(first[always]["frequency_domain"]["anti_phase_derived"].get<bool>(), always == 1);
+  }
+  const std::vector<double> a = first[0]["oor_m"]["left"].get<std::vector<double>>(),
+                            b = first[1]["oor_m"]["left"].get<std::vector<double>>();
+  ASSERT_EQ(a.size(), b.size());
+  const std::vector<double> x0 =
+      readJsonFile(dir / "out" / "checkpoint" / "iteration_00000.json")["oor_m"]["left"]
+          .get<std::vector<double>>();
+  double update = 0.0, diff = 0.0;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    update = std::max(update, std::abs(b[j] - x0[j]));
+    diff = std::max(diff, std::abs(a[j] - b[j]));
+  }
+  ASSERT_GT(update, 0.0);
+  // Measured 1.5e-15 of the update: the two-probe matrix adds and takes away the
+  // anti-phase transfer, a hundred times the in-phase one on this case.
+  EXPECT_LT(diff, 1e-12 * update) << "the anti-phase transfer changed the wear of equal wheels";
 }
 
 /** Runs the short case with the settings `variant` added, in one go and resumed after
