@@ -10,7 +10,6 @@
 namespace polywear::report {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const char* const kWheels[2] = {"left", "right"};
 
 // --- reading the summary ---------------------------------------------------------------
