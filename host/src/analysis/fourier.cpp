@@ -27,9 +27,7 @@ const Twiddles& twiddlesOf(std::size_t M) {
   if (!last || last->c.size() != M) last = std::make_unique<Twiddles>(M);
   return *last;
 }
-}  // namespace
 
-namespace {
 /** c_n of x on M = x.size() > 0 points. Direct sums with exact angle indices (j·n mod M):
 for the few tens of orders kept this is as fast as an FFT and the angle carries no
 accumulated round-off. **/
@@ -99,23 +97,27 @@ double lanczosSigma(int order, int max_order) {
   return order == 0 ? 1.0 : std::sin(u) / u;
 }
 
-std::vector<double> calcTruncatedSeries(const std::vector<double>& x, int max_order, bool lanczos) {
-  const std::size_t M = x.size();
-  const auto c = calcOrderCoefficients(x, max_order);
+std::vector<double> synthesiseSeries(const std::vector<std::complex<double>>& c, std::size_t M) {
   std::vector<double> y(M, 0.0);
   if (M == 0) return y;
   const Twiddles& tw = twiddlesOf(M);
-  for (int n = 1; n <= max_order; ++n) {
-    const std::complex<double> cn =
-        c[static_cast<std::size_t>(n)] * (lanczos ? lanczosSigma(n, max_order) : 1.0);
+  for (std::size_t n = 1; n < c.size(); ++n) {
+    const std::complex<double> cn = c[n];
     std::size_t k = 0;
     for (std::size_t j = 0; j < M; ++j) {
       y[j] += cn.real() * tw.c[k] - cn.imag() * tw.s[k];
-      k += static_cast<std::size_t>(n);
+      k += n;
       if (k >= M) k %= M;
     }
   }
   return y;
+}
+
+std::vector<double> calcTruncatedSeries(const std::vector<double>& x, int max_order, bool lanczos) {
+  std::vector<std::complex<double>> c = calcOrderCoefficients(x, max_order);
+  for (int n = 1; n <= max_order; ++n)
+    c[static_cast<std::size_t>(n)] *= lanczos ? lanczosSigma(n, max_order) : 1.0;
+  return synthesiseSeries(c, x.size());
 }
 
 double roughnessLevel_dB(double amplitude_m) {

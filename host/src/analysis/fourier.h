@@ -35,6 +35,10 @@ exactly periodic. With `lanczos`, each order is weighted by σ_n to damp the rin
 (Gibbs) of the truncation. **/
 std::vector<double> calcTruncatedSeries(const std::vector<double>& x, int max_order, bool lanczos);
 
+/** The series Σ_{n ≥ 1} Re(c_n e^{i n θ_j}) on M uniform angles (c_0 ignored), with the
+angle table of calcOrderCoefficients: the inverse of that function for the orders c holds. **/
+std::vector<double> synthesiseSeries(const std::vector<std::complex<double>>& c, std::size_t M);
+
 /** Roughness level of an amplitude: 20 log10(A / 1 µm) dB (10 µm ↔ 20 dB). **/
 double roughnessLevel_dB(double amplitude_m);
 

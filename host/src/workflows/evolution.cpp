@@ -434,20 +434,7 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
       const FrequencyDomainState st = FrequencyDomainState::fromJson(fd);
       // The in-phase transfer of each wheel; the anti-phase one and the matrix entries
       // when the anti-phase probe was run.
-      std::vector<std::pair<std::string, std::function<frf::Complex(std::size_t)>>> entries;
-      const char* wheel_names[2] = {"left", "right"};
-      for (int w = 0; w < 2; ++w)
-        entries.push_back({std::string(wheel_names[w]) + "_in_phase",
-                           [&st, w](std::size_t n) { return st.transfer.inPhase(n, w); }});
-      if (st.transfer.has_anti_phase) {
-        for (int w = 0; w < 2; ++w)
-          entries.push_back({std::string(wheel_names[w]) + "_anti_phase",
-                             [&st, w](std::size_t n) { return st.transfer.antiPhase(n, w); }});
-        for (std::size_t e = 0; e < 4; ++e)
-          entries.push_back({kTransferEntryNames[e],
-                             [&st, e](std::size_t n) { return st.transfer.per_order[n][e]; }});
-      }
-      for (const auto& [entry, value] : entries)
+      auto addEntry = [&](const std::string& entry, auto value) {
         for (std::size_t n = 1; n <= st.probe_amplitude_m.size(); ++n) {
           const frf::Complex z = value(n);
           t_it.push_back(s.iteration);
@@ -459,6 +446,18 @@ void writeResults(RunContext& ctx, const std::vector<IterationState>& history, i
           t_abs.push_back(frf::amplitudeOf(z));
           t_ph.push_back(frf::phaseDegOf(z));
         }
+      };
+      for (int w = 0; w < 2; ++w)
+        addEntry(std::string(wheels[w]) + "_in_phase",
+                 [&](std::size_t n) { return st.transfer.inPhase(n, w); });
+      if (st.transfer.has_anti_phase) {
+        for (int w = 0; w < 2; ++w)
+          addEntry(std::string(wheels[w]) + "_anti_phase",
+                   [&](std::size_t n) { return st.transfer.antiPhase(n, w); });
+        for (std::size_t e = 0; e < 4; ++e)
+          addEntry(kTransferEntryNames[e],
+                   [&](std::size_t n) { return st.transfer.per_order[n][e]; });
+      }
     }
     if (!t_it.empty()) {
       CsvTable t;

@@ -8,10 +8,6 @@
 
 namespace polywear {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 WheelsetTransfer wheelsetTransferFrom(const std::vector<frf::FrfPoint>& in_phase,
                                       const std::vector<frf::FrfPoint>& anti_phase) {
   if (in_phase.size() != anti_phase.size())
@@ -73,39 +69,7 @@ bool wheelsDiffer(const std::array<std::vector<frf::Complex>, 2>& c, double floo
   return false;
 }
 
-std::vector<double> synthesiseOrders(const std::vector<frf::Complex>& c, std::size_t M) {
-  std::vector<double> x(M, 0.0);
-  // cos and sin of the angle index k = n·j mod M (exact, as in calcOrderCoefficients),
-  // taken once per index.
-  std::vector<double> cs(M), sn(M);
-  for (std::size_t k = 0; k < M; ++k) {
-    const double th = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(M);
-    cs[k] = std::cos(th);
-    sn[k] = std::sin(th);
-  }
-  for (std::size_t n = 1; n < c.size(); ++n) {
-    if (c[n] == frf::Complex(0.0, 0.0)) continue;
-    const std::size_t step = n % M;
-    std::size_t k = 0;
-    for (std::size_t j = 0; j < M; ++j) {
-      x[j] += c[n].real() * cs[k] - c[n].imag() * sn[k];
-      k += step;
-      if (k >= M) k -= M;
-    }
-  }
-  return x;
-}
-
 std::array<std::vector<frf::Complex>, 2> calcModelWear(
-    const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
-    const std::array<std::vector<frf::Complex>, 2>& track_wear) {
-  const int N = transfer.maxOrder();
-  return calcModelWearFromCoefficients(
-      {analysis::calcOrderCoefficients(oor[0], N), analysis::calcOrderCoefficients(oor[1], N)},
-      transfer, track_wear);
-}
-
-std::array<std::vector<frf::Complex>, 2> calcModelWearFromCoefficients(
     const std::array<std::vector<frf::Complex>, 2>& c, const WheelsetTransfer& transfer,
     const std::array<std::vector<frf::Complex>, 2>& track_wear) {
   const int N = transfer.maxOrder();
@@ -129,12 +93,16 @@ std::array<std::vector<double>, 2> updateOorFrequencyDomain(
     const std::array<std::vector<frf::Complex>, 2>& track_wear, double k, bool lanczos,
     std::array<std::vector<double>, 2>* wear, std::array<std::vector<double>, 2>* filtered_wear,
     const std::array<std::vector<frf::Complex>, 2>* oor_coefficients) {
-  const auto w = oor_coefficients
-                     ? calcModelWearFromCoefficients(*oor_coefficients, transfer, track_wear)
-                     : calcModelWear(oor, transfer, track_wear);
+  const int N = transfer.maxOrder();
+  const auto w = calcModelWear(
+      oor_coefficients
+          ? *oor_coefficients
+          : std::array<std::vector<frf::Complex>, 2>{analysis::calcOrderCoefficients(oor[0], N),
+                                                     analysis::calcOrderCoefficients(oor[1], N)},
+      transfer, track_wear);
   std::array<std::vector<double>, 2> next;
   for (int s = 0; s < 2; ++s) {
-    const std::vector<double> grid = synthesiseOrders(w[s], oor[s].size());
+    const std::vector<double> grid = analysis::synthesiseSeries(w[s], oor[s].size());
     next[s] = analysis::updateOor(oor[s], grid, k, transfer.maxOrder(), lanczos,
                                   filtered_wear ? &(*filtered_wear)[s] : nullptr);
     if (wear) (*wear)[s] = grid;

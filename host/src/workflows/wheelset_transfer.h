@@ -66,17 +66,10 @@ analysis::calcOrderCoefficients, index 0 ignored): |D_n| above kSameOorTolerance
 max(|S_n|, floor_m). Only then does the anti-phase transfer enter the wear. **/
 bool wheelsDiffer(const std::array<std::vector<frf::Complex>, 2>& oor_coefficients, double floor_m);
 
-/** Grid of M uniform angles of the series Σ_n Re(c_n e^{inθ}) for n = 1..c.size()−1. **/
-std::vector<double> synthesiseOrders(const std::vector<frf::Complex>& c, std::size_t M);
-
-/** The wear of orders 1..max_order that the model gives for the OOR grids `oor`:
-H_n X_n + E_n per wheel (E: `track_wear`, [wheel][n], may be empty for none). **/
+/** The wear of orders 1..max_order that the model gives for OOR of coefficients c_0..c_K
+(K ≥ the transfer's max order; analysis::calcOrderCoefficients): H_n X_n + E_n per wheel
+(E: `track_wear`, [wheel][n], may be empty for none). **/
 std::array<std::vector<frf::Complex>, 2> calcModelWear(
-    const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
-    const std::array<std::vector<frf::Complex>, 2>& track_wear);
-
-/** The same from the OOR's coefficients c_0..c_K (K ≥ the transfer's max order). **/
-std::array<std::vector<frf::Complex>, 2> calcModelWearFromCoefficients(
     const std::array<std::vector<frf::Complex>, 2>& oor_coefficients,
     const WheelsetTransfer& transfer, const std::array<std::vector<frf::Complex>, 2>& track_wear);
 

@@ -12,11 +12,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/schema.h"
 #include "model/linearisation.h"
 #include "model/vehicle_model.h"
 #include "model/wheelset_system.h"
 #include "plugins/plugin_host.h"
+#include "reference_case.h"
 #include "workflows/running_modes.h"
 
 namespace polywear {
@@ -28,20 +28,9 @@ constexpr double kPi = 3.14159265358979323846;
 contact geometry table is built once). **/
 model::VehicleModel undampedModel(double ballast_stiffness) {
   static const model::VehicleModel base = [] {
-    Json m = {{"wheelset", {{"mass_kg", 3562}}},
-              {"primary_suspension",
-               {{"preload_N", 105000},
-                {"stiffness_longitudinal_N_per_m", 3.6e7},
-                {"stiffness_lateral_N_per_m", 4.8e6},
-                {"stiffness_vertical_N_per_m", 2.9e6},
-                {"damping_vertical_N_s_per_m", 0.0}}},
-              {"sleeper",
-               {{"mass_kg", 308},
-                {"ballast_stiffness_vertical_N_per_m", 5.4e8},
-                {"ballast_damping_vertical_N_s_per_m", 0.0}}}};
-    Diagnostics d;
-    validateSchema(model::vehicleModelSchema(), m, "", d, SchemaContext{});
-    EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.items()[0].str());
+    Json m = model::fixture::referenceModelJson();
+    m["primary_suspension"]["damping_vertical_N_s_per_m"] = 0.0;
+    m["sleeper"]["ballast_damping_vertical_N_s_per_m"] = 0.0;
     return model::buildVehicleModel(m);
   }();
   model::VehicleModel m = base;

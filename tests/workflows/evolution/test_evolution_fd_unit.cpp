@@ -113,8 +113,10 @@ frf::Probe syntheticProbe(const std::function<std::array<Complex, 4>(int)>& H, b
       wl[n] = h[0] * xl[n] + h[1] * xr[n];
       wr[n] = h[2] * xl[n] + h[3] * xr[n];
     }
-    const std::vector<double> gl = synthesiseOrders(wl, kM), gr = synthesiseOrders(wr, kM),
-                              ol = synthesiseOrders(xl, kM), orr = synthesiseOrders(xr, kM);
+    const std::vector<double> gl = analysis::synthesiseSeries(wl, kM),
+                              gr = analysis::synthesiseSeries(wr, kM),
+                              ol = analysis::synthesiseSeries(xl, kM),
+                              orr = analysis::synthesiseSeries(xr, kM);
     std::vector<double> mean(kM), half_diff(kM), exc(kM);
     for (std::size_t j = 0; j < kM; ++j) {
       mean[j] = 0.5 * (gl[j] + gr[j]);
@@ -129,19 +131,28 @@ frf::Probe syntheticProbe(const std::function<std::array<Complex, 4>(int)>& H, b
   };
 }
 
-TEST(FrequencyDomainEvolution, InAndAntiPhaseProbesSeparateAllFourEntries) {
-  // An asymmetric wheelset (H_LR ≠ H_RL, H_LL ≠ H_RR), different at every order.
-  auto H = [](int n) -> std::array<Complex, 4> {
-    return {Complex(1e-7 * n, -2e-8), Complex(-3e-8, 1e-8 * n), Complex(5e-9 * n, 4e-8),
-            Complex(2e-8, -1e-7 / n)};
-  };
+/** An asymmetric wheelset (H_LR ≠ H_RL, H_LL ≠ H_RR), different at every order. **/
+std::array<Complex, 4> asymmetricTransfer(int n) {
+  return {Complex(1e-7 * n, -2e-8), Complex(-3e-8, 1e-8 * n), Complex(5e-9 * n, 4e-8),
+          Complex(2e-8, -1e-7 / n)};
+}
+
+/** Multi-order probe settings of orders 1..kN with the phases of `seed`. **/
+frf::MultiOrderSettings multiOrderSettings(std::uint64_t seed) {
   frf::MultiOrderSettings ms;
   ms.speed_m_s = 20.0;
   ms.first_order = 1;
   ms.last_order = kN;
-  for (int n = 1; n <= kN; ++n) ms.amplitudes_m.push_back(1e-7 * n);  // per-order amplitudes
-  ms.seed = 7;
+  ms.amplitude_m = 1e-6;
+  ms.seed = seed;
   ms.circumference_m = 3.0;
+  return ms;
+}
+
+TEST(FrequencyDomainEvolution, InAndAntiPhaseProbesSeparateAllFourEntries) {
+  const auto H = asymmetricTransfer;
+  frf::MultiOrderSettings ms = multiOrderSettings(7);
+  for (int n = 1; n <= kN; ++n) ms.amplitudes_m.push_back(1e-7 * n);  // per-order amplitudes
   const WheelsetTransfer t =
       wheelsetTransferFrom(frf::calcMultiOrderFrf(ms, syntheticProbe(H, false)),
                            frf::calcMultiOrderFrf(ms, syntheticProbe(H, true)));
@@ -156,17 +167,8 @@ TEST(FrequencyDomainEvolution, InAndAntiPhaseProbesSeparateAllFourEntries) {
 // the anti-phase transfer is (it multiplies a zero difference). Closed form: the recursion
 // of the first test with H = H_LL + H_LR.
 TEST(FrequencyDomainEvolution, TheInPhaseProbeAloneEvolvesWheelsWithTheSameOor) {
-  auto H = [](int n) -> std::array<Complex, 4> {
-    return {Complex(1e-7 * n, -2e-8), Complex(-3e-8, 1e-8 * n), Complex(5e-9 * n, 4e-8),
-            Complex(2e-8, -1e-7 / n)};
-  };
-  frf::MultiOrderSettings ms;
-  ms.speed_m_s = 20.0;
-  ms.first_order = 1;
-  ms.last_order = kN;
-  ms.amplitude_m = 1e-6;
-  ms.seed = 3;
-  ms.circumference_m = 3.0;
+  const auto H = asymmetricTransfer;
+  const frf::MultiOrderSettings ms = multiOrderSettings(3);
   const WheelsetTransfer t =
       wheelsetTransferInPhase(frf::calcMultiOrderFrf(ms, syntheticProbe(H, false)));
   EXPECT_FALSE(t.has_anti_phase);
