@@ -1,12 +1,16 @@
 // Wall time per iteration of the evolution loop: the built-in default (5 revolutions)
 // and one 1000-revolution iteration of the full FRA class 5 case, with --jobs 1 and 2;
-// and the default by both methods (METHOD §3.1) in the same run, with their ratio.
+// and the default by both methods (METHOD §3.1) in the same run, with their ratio: the
+// methods run in turn, --rounds times (default 3), and the fastest run of each counts (the
+// one the machine disturbed least).
 //
-//   bench_evolution [--skip-fra] [--methods-only]
+//   bench_evolution [--skip-fra] [--methods-only] [--rounds N]
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/json_io.h"
@@ -40,18 +44,32 @@ double runOnce(const PluginHost& host, const std::optional<fs::path>& file,
 
 int main(int argc, char** argv) {
   bool skip_fra = false, methods_only = false;
+  int rounds = 3;
   for (int a = 1; a < argc; ++a) {
     skip_fra = skip_fra || !std::strcmp(argv[a], "--skip-fra");
     methods_only = methods_only || !std::strcmp(argv[a], "--methods-only");
+    if (!std::strcmp(argv[a], "--rounds") && a + 1 < argc) rounds = std::atoi(argv[++a]);
+  }
+  if (rounds < 1 || rounds > 100) {
+    std::fprintf(stderr, "bench_evolution: --rounds must be 1 to 100\n");
+    return 2;
   }
   try {
     PluginHost host(pluginSearchPath({}));
-    // Both methods on the default experiment, one after the other in this process.
+    // Both methods on the default experiment, in turn in this process; the fastest of the
+    // rounds of each.
     for (int jobs : {1, 2}) {
-      double loop_t = 0, loop_f = 0;
-      const double t = runOnce(host, std::nullopt, {"evolution.method=time_domain"}, jobs, &loop_t);
-      const double f =
-          runOnce(host, std::nullopt, {"evolution.method=frequency_domain"}, jobs, &loop_f);
+      double t = 1e300, f = 1e300, loop_t = 1e300, loop_f = 1e300;
+      for (int r = 0; r < rounds; ++r) {
+        double lt = 0, lf = 0;
+        t = std::min(t, runOnce(host, std::nullopt, {"evolution.method=time_domain"}, jobs, &lt));
+        f = std::min(f,
+                     runOnce(host, std::nullopt, {"evolution.method=frequency_domain"}, jobs, &lf));
+        loop_t = std::min(loop_t, lt);
+        loop_f = std::min(loop_f, lf);
+      }
+      std::printf("default experiment, both methods in turn, the fastest of %d runs each:\n",
+                  rounds);
       // One figure a line, "what: NUMBER unit", as bench/compare_with.sh reads them.
       std::printf("default experiment, --jobs %d, time domain, whole run with figures: %.2f s\n",
                   jobs, t);

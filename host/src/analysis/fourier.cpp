@@ -101,7 +101,31 @@ std::vector<double> synthesiseSeries(const std::vector<std::complex<double>>& c,
   std::vector<double> y(M, 0.0);
   if (M == 0) return y;
   const Twiddles& tw = twiddlesOf(M);
-  for (std::size_t n = 1; n < c.size(); ++n) {
+  std::size_t n = 1;
+  // Four orders per pass over the grid, each point's terms added in order of n as one
+  // order per pass would add them (the same bits).
+  for (; n + 3 < c.size() && n + 3 < M; n += 4) {
+    const std::complex<double> c0 = c[n], c1 = c[n + 1], c2 = c[n + 2], c3 = c[n + 3];
+    std::size_t k0 = 0, k1 = 0, k2 = 0, k3 = 0;
+    for (std::size_t j = 0; j < M; ++j) {
+      double v = y[j];
+      v += c0.real() * tw.c[k0] - c0.imag() * tw.s[k0];
+      v += c1.real() * tw.c[k1] - c1.imag() * tw.s[k1];
+      v += c2.real() * tw.c[k2] - c2.imag() * tw.s[k2];
+      v += c3.real() * tw.c[k3] - c3.imag() * tw.s[k3];
+      y[j] = v;
+      // n + q < M: one subtraction wraps each index
+      k0 += n;
+      if (k0 >= M) k0 -= M;
+      k1 += n + 1;
+      if (k1 >= M) k1 -= M;
+      k2 += n + 2;
+      if (k2 >= M) k2 -= M;
+      k3 += n + 3;
+      if (k3 >= M) k3 -= M;
+    }
+  }
+  for (; n < c.size(); ++n) {
     const std::complex<double> cn = c[n];
     std::size_t k = 0;
     for (std::size_t j = 0; j < M; ++j) {

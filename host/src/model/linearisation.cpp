@@ -18,60 +18,188 @@ constexpr double kTwoPi = 6.283185307179586476925;
 bool isSpinAngle(const WheelsetSystem::Coordinate& c) {
   return c.body == "wheelset" && c.direction == "spin";
 }
+
+/** The entries of x = [q without the spin angle; u] of a system, and ẋ of a state. **/
+struct StateEntries {
+  struct Entry {
+    bool q;
+    int index;
+    WheelsetSystem::Coordinate coordinate;
+  };
+  std::vector<Entry> entries;
+
+  explicit StateEntries(const WheelsetSystem& system) {
+    const std::vector<WheelsetSystem::Coordinate> coords = system.coordinates();
+    for (const auto& c : coords)
+      if (!isSpinAngle(c)) entries.push_back({true, c.q_index, c});
+    for (const auto& c : coords) entries.push_back({false, c.u_index, c});
+  }
+  int size() const { return static_cast<int>(entries.size()); }
+
+  /** ẋ of state s (realized here to Acceleration). **/
+  void rates(const WheelsetSystem& system, State& s, ::Eigen::VectorXd& out,
+             const char* what) const {
+    system.system().realize(s, Stage::Acceleration);
+    if (!system.failure().empty()) throw RunError(std::string(what) + ": " + system.failure());
+    out.resize(size());
+    for (int i = 0; i < size(); ++i) {
+      const Entry& e = entries[static_cast<std::size_t>(i)];
+      out[i] = e.q ? s.getQDot()[e.index] : s.getUDot()[e.index];
+    }
+  }
+
+  /** s += dx, entry by entry. **/
+  void add(const WheelsetSystem& system, State& s, const ::Eigen::VectorXd& dx) const {
+    for (int i = 0; i < size(); ++i) {
+      const Entry& e = entries[static_cast<std::size_t>(i)];
+      system.addToCoordinate(s, e.coordinate, !e.q, dx[i]);
+    }
+  }
+};
+
+/** ẋ at a state near s: one entry of x displaced and the spin angle turned. From the
+closed-form equations of motion where the system has them (the same to round-off, and
+cheaper), else from Simbody's realisation. **/
+class NearbyRates {
+ public:
+  NearbyRates(const WheelsetSystem& system, const StateEntries& x, const State& s)
+      : system_(system), x_(x), s_(s), closed_form_(system.hasClosedFormDynamics()) {
+    for (const auto& c : system.coordinates())
+      if (isSpinAngle(c)) spin_ = c;
+    if (!closed_form_) return;
+    const Vector& y = s.getY();
+    y0_.resize(static_cast<std::size_t>(y.size()));
+    for (int i = 0; i < y.size(); ++i) y0_[static_cast<std::size_t>(i)] = y[i];
+    y_ = y0_;
+    ydot_.resize(y0_.size());
+    nq_ = s.getNQ();
+    for (const StateEntries::Entry& e : x.entries) pos_.push_back(e.q ? e.index : nq_ + e.index);
+  }
+
+  /** ẋ with entry j (< 0: none) displaced by `step` and the spin angle by `phi`. **/
+  void rates(int j, double step, double phi, ::Eigen::VectorXd& out) {
+    if (!closed_form_) {
+      State sn = s_;
+      if (j >= 0) {
+        const StateEntries::Entry& e = x_.entries[static_cast<std::size_t>(j)];
+        system_.addToCoordinate(sn, e.coordinate, !e.q, step);
+      }
+      if (phi != 0.0) system_.addToCoordinate(sn, spin_, false, phi);
+      x_.rates(system_, sn, out, "periodic start");
+      return;
+    }
+    y_ = y0_;
+    if (j >= 0) y_[static_cast<std::size_t>(pos_[static_cast<std::size_t>(j)])] += step;
+    y_[static_cast<std::size_t>(spin_.q_index)] += phi;
+    system_.calcClosedFormDerivatives(s_.getTime(), y_.data(), ydot_.data());
+    if (!system_.failure().empty()) throw RunError("periodic start: " + system_.failure());
+    out.resize(x_.size());
+    for (int i = 0; i < x_.size(); ++i)
+      out[i] = ydot_[static_cast<std::size_t>(pos_[static_cast<std::size_t>(i)])];
+  }
+
+ private:
+  const WheelsetSystem& system_;
+  const StateEntries& x_;
+  const State& s_;
+  bool closed_form_;
+  WheelsetSystem::Coordinate spin_;
+  std::vector<double> y0_, y_, ydot_;
+  std::vector<int> pos_;
+  int nq_ = 0;
+};
 }  // namespace
 
 LinearisedSystem calcLinearisation(const WheelsetSystem& system, const State& s0,
                                    double position_step) {
-  const std::vector<WheelsetSystem::Coordinate> coords = system.coordinates();
+  const StateEntries x(system);
   LinearisedSystem lin;
-  // x = [q without the spin angle; u]
-  struct Entry {
-    bool q;
-    int index;
-    double step;
-    WheelsetSystem::Coordinate coordinate;
-  };
-  std::vector<Entry> entries;
-  for (const auto& c : coords) {
-    if (isSpinAngle(c)) continue;
-    entries.push_back({true, c.q_index, position_step, c});
-    lin.state_names.push_back(c.body + "_" + c.direction + "_" + c.unit);
+  for (const StateEntries::Entry& e : x.entries) {
+    const WheelsetSystem::Coordinate& c = e.coordinate;
+    lin.state_names.push_back(c.body + "_" + c.direction + "_" + c.unit + (e.q ? "" : "_per_s"));
     lin.body.push_back(c.body);
     lin.direction.push_back(c.direction);
-    lin.is_coordinate.push_back(true);
+    lin.is_coordinate.push_back(e.q);
   }
-  for (const auto& c : coords) {
-    entries.push_back({false, c.u_index, position_step / 1e-3, c});
-    lin.state_names.push_back(c.body + "_" + c.direction + "_" + c.unit + "_per_s");
-    lin.body.push_back(c.body);
-    lin.direction.push_back(c.direction);
-    lin.is_coordinate.push_back(false);
-  }
-  const int n = static_cast<int>(entries.size());
-  const MultibodySystem& mbs = system.system();
-
-  auto rates = [&](State& s, ::Eigen::VectorXd& out) {
-    mbs.realize(s, Stage::Acceleration);
-    if (!system.failure().empty()) throw RunError("linearisation: " + system.failure());
-    out.resize(n);
-    for (int i = 0; i < n; ++i)
-      out[i] = entries[static_cast<std::size_t>(i)].q
-                   ? s.getQDot()[entries[static_cast<std::size_t>(i)].index]
-                   : s.getUDot()[entries[static_cast<std::size_t>(i)].index];
-  };
-
+  const int n = x.size();
   lin.A.resize(n, n);
   ::Eigen::VectorXd fp, fm;
   for (int j = 0; j < n; ++j) {
-    const Entry& e = entries[static_cast<std::size_t>(j)];
+    const StateEntries::Entry& e = x.entries[static_cast<std::size_t>(j)];
+    // Steps: position_step for the coordinates, the same per millisecond for the speeds.
+    const double step = e.q ? position_step : position_step / 1e-3;
     State sp = s0, sm = s0;
-    system.addToCoordinate(sp, e.coordinate, !e.q, e.step);
-    system.addToCoordinate(sm, e.coordinate, !e.q, -e.step);
-    rates(sp, fp);
-    rates(sm, fm);
-    lin.A.col(j) = (fp - fm) / (2.0 * e.step);
+    system.addToCoordinate(sp, e.coordinate, !e.q, step);
+    system.addToCoordinate(sm, e.coordinate, !e.q, -step);
+    x.rates(system, sp, fp, "linearisation");
+    x.rates(system, sm, fm, "linearisation");
+    lin.A.col(j) = (fp - fm) / (2.0 * step);
   }
   return lin;
+}
+
+State calcPeriodicState(WheelsetSystem& system, double theta0_rad, int orders, int samples,
+                        double position_step) {
+  if (orders < 1) return system.initialState(0.0, theta0_rad);
+  if (samples <= 2 * orders) samples = 2 * orders + 2;
+  const StateEntries x(system);
+  const int n = x.size();
+  // The running state with round wheels, and the system linearised about it.
+  const PeriodicGrid oor[2] = {system.wheelOor(0), system.wheelOor(1)};
+  system.setWheelOor(0, PeriodicGrid());
+  system.setWheelOor(1, PeriodicGrid());
+  State s = system.initialState(0.0, theta0_rad);
+  ::Eigen::MatrixXd A(n, n);
+  ::Eigen::VectorXd round, fp, fm;
+  {
+    NearbyRates near(system, x, s);
+    near.rates(-1, 0.0, 0.0, round);
+    for (int j = 0; j < n; ++j) {
+      const double step =
+          x.entries[static_cast<std::size_t>(j)].q ? position_step : position_step / 1e-3;
+      near.rates(j, step, 0.0, fp);
+      near.rates(j, -step, 0.0, fm);
+      A.col(j) = (fp - fm) / (2.0 * step);
+    }
+  }
+  system.setWheelOor(0, oor[0]);
+  system.setWheelOor(1, oor[1]);
+
+  // The forcing of the OOR at the running state, F(θ) = ẋ(x_run, θ) − ẋ_round(x_run),
+  // sampled over one turn of the spin angle (θ = θ0 + Ωt), and its Fourier coefficients
+  // F_n (F = Σ F_n e^{inΩt}, n = ±1, ±2, …).
+  std::vector<::Eigen::VectorXcd> Fn(static_cast<std::size_t>(orders) + 1,
+                                     ::Eigen::VectorXcd::Zero(n));
+  {
+    NearbyRates near(system, x, s);
+    ::Eigen::VectorXd f;
+    for (int k = 0; k < samples; ++k) {
+      const double phi = kTwoPi * k / samples;
+      near.rates(-1, 0.0, phi, f);
+      f -= round;
+      for (int m = 1; m <= orders; ++m)
+        Fn[static_cast<std::size_t>(m)] +=
+            f.cast<std::complex<double>>() * std::polar(1.0 / samples, -m * phi);
+    }
+  }
+
+  // The periodic response of ẋ = A x + F(t): x(t) = Σ (inΩ − A)⁻¹ F_n e^{inΩt}; at t = 0
+  // its real sum over ±n.
+  double omega = 0.0;
+  for (const auto& c : system.coordinates())
+    if (isSpinAngle(c)) omega = s.getU()[c.u_index];
+  // Plus one Newton step from the round wheels' initial state to their running
+  // equilibrium: initialState leaves a small fore-and-aft and spin residual (ẋ_round ≠ 0)
+  // that would otherwise drift on as a slow transient of its own.
+  ::Eigen::VectorXd x0 = (-A).partialPivLu().solve(round);
+  const ::Eigen::MatrixXcd Ac = A.cast<std::complex<double>>();
+  for (int m = 1; m <= orders; ++m) {
+    ::Eigen::MatrixXcd Z = -Ac;
+    Z.diagonal().array() += std::complex<double>(0.0, m * omega);
+    x0 += 2.0 * Z.partialPivLu().solve(Fn[static_cast<std::size_t>(m)]).real();
+  }
+  x.add(system, s, x0);
+  return s;
 }
 
 std::vector<Mode> calcModes(const LinearisedSystem& lin) {
@@ -130,7 +258,8 @@ std::vector<Mode> calcModes(const LinearisedSystem& lin) {
 }
 
 double calcLargestGrowthRate(const LinearisedSystem& lin) {
-  const ::Eigen::VectorXcd values = ::Eigen::EigenSolver<::Eigen::MatrixXd>(lin.A, false).eigenvalues();
+  const ::Eigen::VectorXcd values =
+      ::Eigen::EigenSolver<::Eigen::MatrixXd>(lin.A, false).eigenvalues();
   double largest = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < values.size(); ++i) largest = std::max(largest, values[i].real());
   return largest;

@@ -39,6 +39,19 @@ divided by 1 ms for the speeds. **/
 LinearisedSystem calcLinearisation(const WheelsetSystem& system, const SimTK::State& s,
                                    double position_step = 1e-7);
 
+/** The state at t = 0, wheel at material angle theta0_rad, on the periodic orbit that
+the wheels' OOR (as set on `system`) forces on a smooth track, to first order: the
+running state with round wheels (WheelsetSystem::initialState, moved by one Newton step
+−A⁻¹ ẋ_round onto the running equilibrium, which initialState misses by a small
+fore-and-aft and spin residual) plus Σ_n (inΩ − A)⁻¹ F_n over the orders n = ±1 …
+±orders. A is the system linearised there, by central differences as calcLinearisation
+takes them but from the closed-form equations of motion where the system has them; F_n
+are the Fourier coefficients of the OOR's forcing ẋ(x_run, θ) − ẋ_round(x_run) over one
+turn of the spin angle θ (`samples` points, > 2·orders; 0: 2·orders + 2). A run started
+here has no transient to settle but what the first-order picture leaves out (METHOD §3.1). **/
+SimTK::State calcPeriodicState(WheelsetSystem& system, double theta0_rad, int orders,
+                               int samples = 0, double position_step = 1e-7);
+
 struct Mode {
   std::complex<double> eigenvalue;     ///< 1/s
   double frequency_Hz = 0.0;           ///< damped frequency |Im λ| / 2π

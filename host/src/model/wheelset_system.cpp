@@ -661,6 +661,8 @@ void WheelsetSystem::setTrackInputs(std::shared_ptr<const TrackInputs> inputs) {
 
 void WheelsetSystem::setWheelOor(std::uint32_t side, PeriodicGrid oor) {
   impl_->oor[side] = std::move(oor);
+  // A contact solved for the old wheel is no longer the contact of its state.
+  for (Impl::Cached& c : impl_->cache) c.y.clear();
 }
 const PeriodicGrid& WheelsetSystem::wheelOor(std::uint32_t side) const {
   return impl_->oor[side];

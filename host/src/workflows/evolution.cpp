@@ -66,6 +66,7 @@ struct EvolutionSettings {
     double min_probe_amplitude_um{};
     int probe_revolutions{};
     double probe_settling_revolutions{};
+    std::string probe_start;
     std::string track_wear;
     std::string anti_phase_probe;
   } frequency_domain;
@@ -153,8 +154,18 @@ const ParameterTable<EvolutionSettings>& evolutionParameters() {
     fd.add("probe_settling_revolutions", &F::probe_settling_revolutions)
         .min(0)
         .max(1000)
-        .def(1)
-        .describe("revolutions run and discarded before each probe run");
+        .def(0.1)
+        .describe(
+            "revolutions run and discarded before each probe run (from a periodic start little "
+            "is left to settle; from the static equilibrium the spin mode needs many: "
+            "METHOD §3.1)");
+    fd.add("probe_start", &F::probe_start)
+        .keyword("enum", Json::array({"periodic", "static_equilibrium"}))
+        .def("periodic")
+        .describe(
+            "periodic: each probe run starts on the periodic orbit its OOR forces, from the "
+            "system linearised about the running state (METHOD §3.1); static_equilibrium: at "
+            "the static equilibrium of round wheels, as the time-domain loop starts");
     fd.add("track_wear", &F::track_wear)
         .keyword("enum", Json::array({"each_iteration", "first_iteration"}))
         .def("each_iteration")
@@ -849,6 +860,7 @@ void run(RunContext& ctx) {
     ps.settling_s = f.probe_settling_revolutions * C / c.speed_m_s();
     ps.revolutions = f.probe_revolutions;
     ps.points = M;
+    ps.periodic_start = f.probe_start == "periodic";
     const frf::Probe in_phase = makeWearProbe(c, ctx.plugins, ctx.config["wear"], "oor", ps),
                      anti_phase =
                          makeWearProbe(c, ctx.plugins, ctx.config["wear"], "oor_anti_phase", ps);

@@ -29,6 +29,9 @@ struct RevolutionWindow {
   std::size_t channels = 1;  ///< quantities recorded per wheel
   /** A channel also kept revolution by revolution (< 0: none). **/
   int per_revolution_channel = -1;
+  /** > 0: the run starts on the periodic orbit of the wheels' OOR up to this order
+  (model::calcPeriodicState) instead of at the static equilibrium. **/
+  int periodic_start_orders = 0;
   /** Named in the error when the wheel does not turn through ("iteration 3"). **/
   std::string what;
 };

@@ -1,5 +1,6 @@
 #include "workflows/wear_inputs.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
@@ -102,6 +103,11 @@ frf::Probe makeWearProbe(const SimulationCase& c, const PluginHost& host, const 
     o.settling_s = s.settling_s;
     o.revolutions = s.revolutions;
     o.points = s.points;
+    // On a smooth track the OOR alone forces the run: periodic in the spin angle.
+    if (s.periodic_start && reading.measure == ProbeQuantity::Oor && s.background.empty() &&
+        !e.orders.empty())
+      o.periodic_start_orders =
+          static_cast<int>(*std::max_element(e.orders.begin(), e.orders.end()));
     o.quantities = {ProbeQuantity::Wear, reading.measure};
     Json sections = wearInputSections(host, kind, e, C);
     for (const Json& b : s.background) sections.push_back(b);

@@ -54,6 +54,9 @@ struct WearProbeSettings {
   double settling_s = 0.5;
   int revolutions = 2;
   std::size_t points = 4096;
+  /** Start each run on the periodic orbit of its OOR harmonics (a smooth track, no
+  background) instead of at the static equilibrium. **/
+  bool periodic_start = false;
   /** Further excitation sections running under the harmonics (e.g. a random track: the
   transfer is then measured about the running state on that track). **/
   Json background = Json::array();

@@ -136,6 +136,7 @@ ProbeOutput runWheelsetProbe(const SimulationCase& c0, const PluginHost& host,
   window.revolutions = o.revolutions;
   window.points_per_revolution = o.points;
   window.channels = nq;
+  window.periodic_start_orders = o.periodic_start_orders;
   if (o.per_revolution) {
     std::size_t q = 0;
     while (q < nq && o.quantities[q] != ProbeQuantity::Wear) ++q;

@@ -51,6 +51,9 @@ struct ProbeOptions {
   /** > 0: the excitations are prepared for the track [x_track0 − 1, x_track0 + this]
   and this run samples its stretch of it, so that runs at several offsets see one track. **/
   double prepared_length_m = 0.0;
+  /** > 0: start on the periodic orbit of the wheels' OOR up to this order
+  (RevolutionWindow::periodic_start_orders). **/
+  int periodic_start_orders = 0;
   bool per_revolution = false;  ///< keep the wear of each revolution too
   std::vector<ProbeQuantity> quantities = {ProbeQuantity::Wear};
 };

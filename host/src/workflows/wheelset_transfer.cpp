@@ -102,10 +102,22 @@ std::array<std::vector<double>, 2> updateOorFrequencyDomain(
       transfer, track_wear);
   std::array<std::vector<double>, 2> next;
   for (int s = 0; s < 2; ++s) {
-    const std::vector<double> grid = analysis::synthesiseSeries(w[s], oor[s].size());
-    next[s] = analysis::updateOor(oor[s], grid, k, transfer.maxOrder(), lanczos,
-                                  filtered_wear ? &(*filtered_wear)[s] : nullptr);
-    if (wear) (*wear)[s] = grid;
+    const std::size_t M = oor[s].size();
+    std::vector<double> grid = analysis::synthesiseSeries(w[s], M);
+    // The model wear has no order above N and no mean: the loop's Fourier filter
+    // (analysis::updateOor) leaves it as it is, but for the Lanczos weights.
+    std::vector<double> filtered;
+    if (lanczos) {
+      std::vector<frf::Complex> c = w[s];
+      for (int n = 1; n <= N; ++n) c[static_cast<std::size_t>(n)] *= analysis::lanczosSigma(n, N);
+      filtered = analysis::synthesiseSeries(c, M);
+    } else {
+      filtered = grid;
+    }
+    next[s].resize(M);
+    for (std::size_t j = 0; j < M; ++j) next[s][j] = oor[s][j] - k * filtered[j];
+    if (filtered_wear) (*filtered_wear)[s] = std::move(filtered);
+    if (wear) (*wear)[s] = std::move(grid);
   }
   return next;
 }

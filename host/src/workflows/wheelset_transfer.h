@@ -74,10 +74,11 @@ std::array<std::vector<frf::Complex>, 2> calcModelWear(
     const WheelsetTransfer& transfer, const std::array<std::vector<frf::Complex>, 2>& track_wear);
 
 /** One frequency-domain update of both wheels: the model wear synthesised on the grid
-and handed to analysis::updateOor, so that amplification, truncation and Lanczos factors
-are those of the time-domain loop. `wear` (if not null) receives the synthesised wear,
-`filtered_wear` the truncated one that was removed; `oor_coefficients`, if given, are
-those of `oor` (orders 0..max order at least), taken by the caller. **/
+and taken off the OOR as analysis::updateOor takes the time-domain wear (amplification k,
+Lanczos factors); the truncation that updateOor applies leaves the model wear, which has
+no order above the transfer's, as it is, so it is not taken again. `wear` (if not null) receives the
+synthesised wear, `filtered_wear` the truncated one that was removed; `oor_coefficients`, if given,
+are those of `oor` (orders 0..max order at least), taken by the caller. **/
 std::array<std::vector<double>, 2> updateOorFrequencyDomain(
     const std::array<std::vector<double>, 2>& oor, const WheelsetTransfer& transfer,
     const std::array<std::vector<frf::Complex>, 2>& track_wear, double amplification, bool lanczos,

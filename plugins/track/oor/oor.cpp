@@ -131,22 +131,39 @@ class Oor : public sdk::ExcitationBase {
       for (std::size_t i = 0; i < n; ++i) deviation_m[i] = scale_ * (deviation_m[i] - mean);
       return;
     }
+    // sin(nθ_i + φ) = sin(θ_k) cos φ + cos(θ_k) sin φ with θ_k = 2πk/N, k = (n·i) mod N:
+    // one table of N angles for every order, each as exact as order 1.
+    if (table_points_ != n) {
+      sin_table_.resize(n);
+      cos_table_.resize(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double theta = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(n);
+        sin_table_[k] = std::sin(theta);
+        cos_table_[k] = std::cos(theta);
+      }
+      table_points_ = n;
+    }
     for (const Harmonic& h : harmonics_[side]) {
       if (2 * static_cast<std::size_t>(h.order) >= n)
         throw std::invalid_argument("order " + std::to_string(h.order) + " needs more than " +
                                     std::to_string(2 * h.order) + " points per revolution, got " +
                                     std::to_string(n));
       const auto order = static_cast<std::size_t>(h.order);
+      const double a = scale_ * h.amplitude_m;
+      const double ac = a * std::cos(h.phase_rad), as = a * std::sin(h.phase_rad);
+      std::size_t k = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        // (n·i) mod N keeps the argument in [0, 2π), so every order is as exact as order 1.
-        const double theta =
-            2.0 * kPi * static_cast<double>((order * i) % n) / static_cast<double>(n);
-        deviation_m[i] += scale_ * h.amplitude_m * std::sin(theta + h.phase_rad);
+        deviation_m[i] += ac * sin_table_[k] + as * cos_table_[k];
+        k += order;
+        if (k >= n) k -= n;
       }
     }
   }
 
  private:
+  std::size_t table_points_ = 0;
+  std::vector<double> sin_table_, cos_table_;
+
   void readRadiusFile(const std::string& path, double tolerance_m) {
     const CsvFile f = readCsvFile(path, "file");
     const int ac = f.find("angle_deg");

@@ -54,6 +54,45 @@ TEST(Fourier, OneOrderAloneEqualsItsCoefficientAmongAllOrders) {
   EXPECT_NEAR(std::abs(c[42]), 0.0, 1e-13);
 }
 
+// The synthesis of all orders (four per pass over the grid) adds each point's terms in
+// the order of n, as one order per pass adds them: the same bits as that sum written out
+// here, for numbers of orders around the multiples of four; and the values of the sines
+// the coefficients stand for (closed form).
+TEST(Fourier, SynthesisFourOrdersAtATimeIsTheSumOrderByOrder) {
+  const std::size_t M = 1000;
+  for (std::size_t orders : {1u, 3u, 4u, 5u, 41u, 44u}) {
+    std::vector<std::complex<double>> c(orders + 1);
+    for (std::size_t n = 0; n <= orders; ++n)
+      c[n] = std::polar(1.0 / (1.0 + static_cast<double>(n)), 0.37 * static_cast<double>(n));
+    const std::vector<double> y = synthesiseSeries(c, M);
+    ASSERT_EQ(y.size(), M);
+    for (std::size_t j = 0; j < M; ++j) {
+      double sum = 0.0;
+      for (std::size_t n = 1; n <= orders; ++n) {
+        const double t = 2 * kPi * static_cast<double>((n * j) % M) / static_cast<double>(M);
+        sum += c[n].real() * std::cos(t) - c[n].imag() * std::sin(t);
+      }
+      EXPECT_NEAR(y[j], sum, 1e-14) << orders << " orders, point " << j;
+    }
+  }
+  // Bit for bit against the one-order-per-pass sum over the same angle table: the
+  // coefficients of calcOrderCoefficients synthesised back through four orders per pass
+  // and through orders one at a time (synthesiseSeries of a single order each, added in
+  // order).
+  const auto x = sampled(M, [](double t) { return std::sin(3 * t + 0.4) + 0.3 * std::cos(9 * t); });
+  const auto c = calcOrderCoefficients(x, 10);
+  const std::vector<double> all = synthesiseSeries(c, M);
+  std::vector<double> one_by_one(M, 0.0);
+  for (std::size_t n = 1; n < c.size(); ++n) {
+    std::vector<std::complex<double>> only(n + 1, 0.0);
+    only[n] = c[n];
+    const std::vector<double> part = synthesiseSeries(only, M);
+    for (std::size_t j = 0; j < M; ++j) one_by_one[j] += part[j];
+  }
+  for (std::size_t j = 0; j < M; ++j) EXPECT_EQ(all[j], one_by_one[j]) << j;
+  for (std::size_t j = 0; j < M; ++j) EXPECT_NEAR(all[j], x[j], 1e-13) << j;
+}
+
 TEST(Fourier, TruncatedSeriesKeepsLowOrdersRemovesHighOrdersAndTheMean) {
   auto low = [](double t) { return 1e-9 * (std::sin(3 * t) + 0.3 * std::cos(40 * t + 1.0)); };
   auto high = [](double t) { return 1e-9 * (0.7 * std::sin(41 * t) + 0.2 * std::cos(200 * t)); };

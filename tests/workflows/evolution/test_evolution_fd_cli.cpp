@@ -43,6 +43,7 @@ TEST(EvolutionFrequencyDomain, BadKeysExitWithStatus2AndTheirPaths) {
       {"evolution.frequency_domain.probe_revolutions=0",
        "/evolution/frequency_domain/probe_revolutions"},
       {"evolution.frequency_domain.track_wear=sometimes", "/evolution/frequency_domain/track_wear"},
+      {"evolution.frequency_domain.probe_start=moving", "/evolution/frequency_domain/probe_start"},
       {"evolution.frequency_domain.anti_phase_probe=never",
        "/evolution/frequency_domain/anti_phase_probe"}};
   for (const auto& [set, path] : cases) {
