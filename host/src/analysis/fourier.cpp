@@ -97,6 +97,11 @@ double lanczosSigma(int order, int max_order) {
   return order == 0 ? 1.0 : std::sin(u) / u;
 }
 
+void applyLanczosSigma(std::vector<std::complex<double>>& c, int max_order) {
+  for (int n = 1; n <= max_order && static_cast<std::size_t>(n) < c.size(); ++n)
+    c[static_cast<std::size_t>(n)] *= lanczosSigma(n, max_order);
+}
+
 std::vector<double> synthesiseSeries(const std::vector<std::complex<double>>& c, std::size_t M) {
   std::vector<double> y(M, 0.0);
   if (M == 0) return y;
@@ -139,8 +144,7 @@ std::vector<double> synthesiseSeries(const std::vector<std::complex<double>>& c,
 
 std::vector<double> calcTruncatedSeries(const std::vector<double>& x, int max_order, bool lanczos) {
   std::vector<std::complex<double>> c = calcOrderCoefficients(x, max_order);
-  for (int n = 1; n <= max_order; ++n)
-    c[static_cast<std::size_t>(n)] *= lanczos ? lanczosSigma(n, max_order) : 1.0;
+  if (lanczos) applyLanczosSigma(c, max_order);
   return synthesiseSeries(c, x.size());
 }
 

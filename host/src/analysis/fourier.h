@@ -29,6 +29,8 @@ OrderSpectrum calcOrderSpectrum(const std::vector<double>& x, int max_order);
 /** Lanczos σ factor of order n for a series truncated at max_order:
 σ_n = sinc(n / (max_order + 1)) (Lanczos, Applied Analysis, 1956, ch. IV). **/
 double lanczosSigma(int order, int max_order);
+/** Weights the coefficients c_1..c_max_order by σ_n (the rest as they are). **/
+void applyLanczosSigma(std::vector<std::complex<double>>& c, int max_order);
 
 /** The series of x truncated at max_order with the mean removed, on the same M points;
 exactly periodic. With `lanczos`, each order is weighted by σ_n to damp the ringing

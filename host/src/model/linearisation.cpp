@@ -57,13 +57,15 @@ struct StateEntries {
   }
 };
 
-/** ẋ at a state near s: one entry of x displaced and the spin angle turned. From the
-closed-form equations of motion where the system has them (the same to round-off, and
-cheaper), else from Simbody's realisation. **/
+/** ẋ at a state near s: one entry of x displaced and the spin angle turned. With
+`closed_form`, from the closed-form equations of motion (the same as Simbody's to
+round-off, and cheaper; only where the system has them), else from Simbody's
+realisation. `what` names the caller in errors. **/
 class NearbyRates {
  public:
-  NearbyRates(const WheelsetSystem& system, const StateEntries& x, const State& s)
-      : system_(system), x_(x), s_(s), closed_form_(system.hasClosedFormDynamics()) {
+  NearbyRates(const WheelsetSystem& system, const StateEntries& x, const State& s, bool closed_form,
+              const char* what)
+      : system_(system), x_(x), s_(s), closed_form_(closed_form), what_(what) {
     for (const auto& c : system.coordinates())
       if (isSpinAngle(c)) spin_ = c;
     if (!closed_form_) return;
@@ -72,8 +74,8 @@ class NearbyRates {
     for (int i = 0; i < y.size(); ++i) y0_[static_cast<std::size_t>(i)] = y[i];
     y_ = y0_;
     ydot_.resize(y0_.size());
-    nq_ = s.getNQ();
-    for (const StateEntries::Entry& e : x.entries) pos_.push_back(e.q ? e.index : nq_ + e.index);
+    const int nq = s.getNQ();
+    for (const StateEntries::Entry& e : x.entries) pos_.push_back(e.q ? e.index : nq + e.index);
   }
 
   /** ẋ with entry j (< 0: none) displaced by `step` and the spin angle by `phi`. **/
@@ -85,14 +87,14 @@ class NearbyRates {
         system_.addToCoordinate(sn, e.coordinate, !e.q, step);
       }
       if (phi != 0.0) system_.addToCoordinate(sn, spin_, false, phi);
-      x_.rates(system_, sn, out, "periodic start");
+      x_.rates(system_, sn, out, what_);
       return;
     }
     y_ = y0_;
     if (j >= 0) y_[static_cast<std::size_t>(pos_[static_cast<std::size_t>(j)])] += step;
     y_[static_cast<std::size_t>(spin_.q_index)] += phi;
     system_.calcClosedFormDerivatives(s_.getTime(), y_.data(), ydot_.data());
-    if (!system_.failure().empty()) throw RunError("periodic start: " + system_.failure());
+    if (!system_.failure().empty()) throw RunError(std::string(what_) + ": " + system_.failure());
     out.resize(x_.size());
     for (int i = 0; i < x_.size(); ++i)
       out[i] = ydot_[static_cast<std::size_t>(pos_[static_cast<std::size_t>(i)])];
@@ -103,10 +105,48 @@ class NearbyRates {
   const StateEntries& x_;
   const State& s_;
   bool closed_form_;
+  const char* what_;
   WheelsetSystem::Coordinate spin_;
   std::vector<double> y0_, y_, ydot_;
   std::vector<int> pos_;
-  int nq_ = 0;
+};
+
+/** A = ∂ẋ/∂x by central differences: steps of position_step for the coordinates, the
+same per millisecond for the speeds. **/
+::Eigen::MatrixXd centralDifferences(NearbyRates& near, const StateEntries& x,
+                                     double position_step) {
+  const int n = x.size();
+  ::Eigen::MatrixXd A(n, n);
+  ::Eigen::VectorXd fp, fm;
+  for (int j = 0; j < n; ++j) {
+    const double step =
+        x.entries[static_cast<std::size_t>(j)].q ? position_step : position_step / 1e-3;
+    near.rates(j, step, 0.0, fp);
+    near.rates(j, -step, 0.0, fm);
+    A.col(j) = (fp - fm) / (2.0 * step);
+  }
+  return A;
+}
+
+/** Sets both wheels round for its lifetime, and gives them back their OOR on every way
+out. **/
+class RoundWheels {
+ public:
+  explicit RoundWheels(WheelsetSystem& system)
+      : system_(system), oor_{system.wheelOor(0), system.wheelOor(1)} {
+    system_.setWheelOor(0, PeriodicGrid());
+    system_.setWheelOor(1, PeriodicGrid());
+  }
+  ~RoundWheels() {
+    system_.setWheelOor(0, oor_[0]);
+    system_.setWheelOor(1, oor_[1]);
+  }
+  RoundWheels(const RoundWheels&) = delete;
+  RoundWheels& operator=(const RoundWheels&) = delete;
+
+ private:
+  WheelsetSystem& system_;
+  PeriodicGrid oor_[2];
 };
 }  // namespace
 
@@ -121,20 +161,9 @@ LinearisedSystem calcLinearisation(const WheelsetSystem& system, const State& s0
     lin.direction.push_back(c.direction);
     lin.is_coordinate.push_back(e.q);
   }
-  const int n = x.size();
-  lin.A.resize(n, n);
-  ::Eigen::VectorXd fp, fm;
-  for (int j = 0; j < n; ++j) {
-    const StateEntries::Entry& e = x.entries[static_cast<std::size_t>(j)];
-    // Steps: position_step for the coordinates, the same per millisecond for the speeds.
-    const double step = e.q ? position_step : position_step / 1e-3;
-    State sp = s0, sm = s0;
-    system.addToCoordinate(sp, e.coordinate, !e.q, step);
-    system.addToCoordinate(sm, e.coordinate, !e.q, -step);
-    x.rates(system, sp, fp, "linearisation");
-    x.rates(system, sm, fm, "linearisation");
-    lin.A.col(j) = (fp - fm) / (2.0 * step);
-  }
+  // Simbody's realisation, whatever the system: the modes are Simbody's.
+  NearbyRates near(system, x, s0, false, "linearisation");
+  lin.A = centralDifferences(near, x, position_step);
   return lin;
 }
 
@@ -144,26 +173,18 @@ State calcPeriodicState(WheelsetSystem& system, double theta0_rad, int orders, i
   if (samples <= 2 * orders) samples = 2 * orders + 2;
   const StateEntries x(system);
   const int n = x.size();
+  const bool closed_form = system.hasClosedFormDynamics();
   // The running state with round wheels, and the system linearised about it.
-  const PeriodicGrid oor[2] = {system.wheelOor(0), system.wheelOor(1)};
-  system.setWheelOor(0, PeriodicGrid());
-  system.setWheelOor(1, PeriodicGrid());
-  State s = system.initialState(0.0, theta0_rad);
-  ::Eigen::MatrixXd A(n, n);
-  ::Eigen::VectorXd round, fp, fm;
+  State s;
+  ::Eigen::MatrixXd A;
+  ::Eigen::VectorXd round;
   {
-    NearbyRates near(system, x, s);
+    const RoundWheels round_wheels(system);
+    s = system.initialState(0.0, theta0_rad);
+    NearbyRates near(system, x, s, closed_form, "periodic start");
     near.rates(-1, 0.0, 0.0, round);
-    for (int j = 0; j < n; ++j) {
-      const double step =
-          x.entries[static_cast<std::size_t>(j)].q ? position_step : position_step / 1e-3;
-      near.rates(j, step, 0.0, fp);
-      near.rates(j, -step, 0.0, fm);
-      A.col(j) = (fp - fm) / (2.0 * step);
-    }
+    A = centralDifferences(near, x, position_step);
   }
-  system.setWheelOor(0, oor[0]);
-  system.setWheelOor(1, oor[1]);
 
   // The forcing of the OOR at the running state, F(θ) = ẋ(x_run, θ) − ẋ_round(x_run),
   // sampled over one turn of the spin angle (θ = θ0 + Ωt), and its Fourier coefficients
@@ -171,15 +192,15 @@ State calcPeriodicState(WheelsetSystem& system, double theta0_rad, int orders, i
   std::vector<::Eigen::VectorXcd> Fn(static_cast<std::size_t>(orders) + 1,
                                      ::Eigen::VectorXcd::Zero(n));
   {
-    NearbyRates near(system, x, s);
+    NearbyRates near(system, x, s, closed_form, "periodic start");
     ::Eigen::VectorXd f;
     for (int k = 0; k < samples; ++k) {
       const double phi = kTwoPi * k / samples;
       near.rates(-1, 0.0, phi, f);
       f -= round;
+      const ::Eigen::VectorXcd fc = f.cast<std::complex<double>>();
       for (int m = 1; m <= orders; ++m)
-        Fn[static_cast<std::size_t>(m)] +=
-            f.cast<std::complex<double>>() * std::polar(1.0 / samples, -m * phi);
+        Fn[static_cast<std::size_t>(m)] += fc * std::polar(1.0 / samples, -m * phi);
     }
   }
 

@@ -109,7 +109,7 @@ std::array<std::vector<double>, 2> updateOorFrequencyDomain(
     std::vector<double> filtered;
     if (lanczos) {
       std::vector<frf::Complex> c = w[s];
-      for (int n = 1; n <= N; ++n) c[static_cast<std::size_t>(n)] *= analysis::lanczosSigma(n, N);
+      analysis::applyLanczosSigma(c, N);
       filtered = analysis::synthesiseSeries(c, M);
     } else {
       filtered = grid;
